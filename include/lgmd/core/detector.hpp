@@ -1,0 +1,68 @@
+// The LGMD collision-detection network of Zhao et al. (2018), float reference path (model.md).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "lgmd/core/error.hpp"
+#include "lgmd/core/frame_view.hpp"
+#include "lgmd/core/params.hpp"
+#include "lgmd/core/record.hpp"
+
+namespace lgmd {
+
+/// Smallest accepted frame side (the 5 x 5 inhibition kernel must fit).
+inline constexpr int kMinFrameSide = 5;
+/// Largest accepted frame side; bounds the workspace a bad header can ask for.
+inline constexpr int kMaxFrameSide = 8192;
+
+/// The detector for frames of one size. It keeps no heap memory of its own: the caller supplies
+/// a workspace of workspace_floats(size) floats (a static array on a microcontroller, a vector
+/// on a host) that must outlive the detector. step() allocates nothing and never throws.
+class Detector {
+ public:
+  /// Floats of workspace needed for frames of `size` (7 maps of width * height).
+  static std::size_t workspace_floats(Size size);
+
+  /// Checks the size and the parameters, then builds a detector in its reset state.
+  static Expected<Detector> create(Size size, const Params& params, std::span<float> workspace);
+
+  Detector() = default;
+
+  /// Runs one frame through the network. Fails only if the frame's size differs from the
+  /// detector's or its data is null.
+  Expected<Record> step(const FrameView& frame);
+
+  /// Forgets all history: the next frame is frame 0 again.
+  void reset();
+
+  /// Replaces the parameters (live tuning); history is kept. Rejects invalid parameters.
+  Expected<bool> set_params(const Params& params);
+
+  [[nodiscard]] const Params& params() const { return params_; }
+  [[nodiscard]] Size size() const { return size_; }
+  /// Frames processed since construction or reset().
+  [[nodiscard]] std::uint32_t frames() const { return frame_index_; }
+
+  // Layer maps of the last step, for visualisation (all zero before the first step).
+  [[nodiscard]] MapView p() const { return map(kP); }    ///< P_f = L_f - L_{f-1}
+  [[nodiscard]] MapView i() const { return map(kI); }    ///< I_f, from P_{f-1}
+  [[nodiscard]] MapView s() const { return map(kS); }    ///< S_f
+  [[nodiscard]] MapView ce() const { return map(kCe); }  ///< Ce_f
+  [[nodiscard]] MapView g() const { return map(kG); }    ///< G_f before the T_de threshold
+
+ private:
+  enum MapIndex : int { kLuma = 0, kP, kPPrev, kI, kS, kCe, kG, kMapCount };
+
+  [[nodiscard]] MapView map(int index) const { return MapView{maps_[index], size_}; }
+  [[nodiscard]] float* mut(int index) { return maps_[index]; }
+
+  Params params_{};
+  Size size_{};
+  float* maps_[kMapCount] = {};
+  std::uint32_t frame_index_ = 0;
+  int spike_run_ = 0;
+};
+
+}  // namespace lgmd

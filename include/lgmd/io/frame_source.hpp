@@ -1,0 +1,74 @@
+// Reading luminance frames from files, pipes and cameras.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lgmd/core/frame_view.hpp"
+
+namespace lgmd::io {
+
+/// Malformed, truncated or unreadable input. what() is one line that names the input and,
+/// where it applies, the frame: "clip.y4m: frame 12: truncated frame (8000 of 10692 bytes)".
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// An owned, packed 8-bit gray image; reused from frame to frame so reading does not allocate.
+struct GrayImage {
+  Size size{};
+  std::vector<std::uint8_t> pixels;  ///< row-major, width * height bytes
+
+  void resize(Size new_size) {
+    size = new_size;
+    pixels.resize(static_cast<std::size_t>(new_size.width) * static_cast<std::size_t>(new_size.height));
+  }
+  [[nodiscard]] FrameView view() const { return FrameView::gray(pixels.data(), size); }
+};
+
+/// What a source knows about its stream before reading it.
+struct SourceInfo {
+  std::string name;                      ///< the input as the user named it, for messages
+  Size size{};                           ///< size of the frames read() returns (after --resize)
+  double fps = 0.0;                      ///< frames per second, 0 when unknown
+  std::optional<std::int64_t> frames;    ///< frame count when the container says so
+};
+
+/// A stream of gray frames, all of one size.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  [[nodiscard]] virtual const SourceInfo& info() const = 0;
+  /// Reads the next frame into `out`. Returns false at the clean end of the stream; throws
+  /// InputError on malformed data (a truncated last frame is an error, not an end).
+  virtual bool read(GrayImage& out) = 0;
+  /// Index of the next frame read() will return (0-based), for error messages.
+  [[nodiscard]] virtual std::int64_t next_frame() const = 0;
+};
+
+/// How to open an input.
+struct OpenOptions {
+  bool yuyv = false;                ///< raw YUYV (YUV 4:2:2) frames, as the OV7670 gives them
+  std::optional<Size> yuyv_size;    ///< required with yuyv
+  std::optional<Size> resize;       ///< area-average every frame to this size
+  double yuyv_fps = 30.0;           ///< frame rate to report for raw YUYV
+};
+
+/// Opens INPUT: a Y4M file or "-" (Y4M on stdin); a folder of PGM/PNG images or a printf
+/// pattern ("frames/%04d.png"); raw YUYV with options.yuyv; a V4L2 camera ("/dev/video0");
+/// or any video file OpenCV's videoio opens (mp4, avi, mkv, webm, ogv). Colour is converted to
+/// gray with the BT.601 luma weights. Throws InputError when the input cannot be opened.
+std::unique_ptr<FrameSource> open_source(const std::string& input, const OpenOptions& options);
+
+/// Parses "WxH" (e.g. "99x72"); throws InputError on anything else or on sides outside 1..8192.
+Size parse_size(const std::string& text);
+
+/// Area-averaging resize of a gray image (OpenCV INTER_AREA); `out` is resized to `size`.
+void resize_area(const FrameView& in, Size size, GrayImage& out);
+
+}  // namespace lgmd::io

@@ -1,0 +1,25 @@
+# Test suite: one GoogleTest executable per component, registered with ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where the shared test clips live (../shared/data beside the checkout); tests that need them skip if absent.
+set(LGMD_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the shared test clips")
+get_filename_component(LGMD_SHARED_DATA "${LGMD_SHARED_DATA}" ABSOLUTE)
+
+# lgmd_add_test(NAME SOURCES... LIBS libs...)
+function(lgmd_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main lgmd_warnings)
+  target_compile_definitions(${name} PRIVATE
+    LGMD_SHARED_DATA="${LGMD_SHARED_DATA}"
+    LGMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LGMD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(core)
+if(LGMD_HOST_TOOLS)
+  add_subdirectory(io)
+  add_subdirectory(apps)
+endif()

@@ -1,0 +1,1 @@
+# Tests of lgmd_io (added with io/).
