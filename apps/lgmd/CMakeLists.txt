@@ -1,0 +1,10 @@
+# The lgmd CLI: build/bin/lgmd.
+find_package(CLI11 REQUIRED)
+
+add_executable(lgmd
+  main.cpp
+  detect_command.cpp
+  params_command.cpp
+  param_options.cpp)
+target_compile_definitions(lgmd PRIVATE LGMD_VERSION="${PROJECT_VERSION}")
+target_link_libraries(lgmd PRIVATE lgmd_io lgmd_core CLI11::CLI11 lgmd_warnings)

@@ -1,0 +1,12 @@
+// The lgmd subcommands. Each add_*_command registers one subcommand (options, help, callback).
+// A callback throws std::exception on failure; main() prints it as one line and exits non-zero.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace lgmd::cli {
+
+void add_detect_command(CLI::App& app);
+void add_params_command(CLI::App& app);
+
+}  // namespace lgmd::cli

@@ -1,0 +1,32 @@
+// lgmd: the command-line front end. Subcommands live in *_command.cpp, one file each.
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+#include "exit_status.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "lgmd - bio-inspired LGMD collision detection for small quadcopters (Zhao et al., IJCNN 2018)\n"
+      "Run `lgmd COMMAND --help` for a command's options and examples.",
+      "lgmd"};
+  app.set_version_flag("--version", "lgmd " LGMD_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  lgmd::cli::add_detect_command(app);
+  lgmd::cli::add_params_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const lgmd::cli::ExitStatus& e) {
+    if (e.what()[0] != '\0') {
+      std::fprintf(stderr, "lgmd: error: %s\n", e.what());
+    }
+    return e.code();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lgmd: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
