@@ -14,7 +14,8 @@ add_library(lgmd_io STATIC
   src/image_sequence.cpp
   src/yuyv.cpp
   src/opencv_source.cpp
-  src/resize.cpp)
+  src/resize.cpp
+  src/run_detector.cpp)
 target_include_directories(lgmd_io PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE src)
 target_include_directories(lgmd_io SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
 target_link_libraries(lgmd_io PUBLIC lgmd_core PRIVATE ${OPENCV_LIBRARIES} tomlplusplus::tomlplusplus lgmd_warnings)

@@ -5,6 +5,8 @@ add_executable(lgmd
   main.cpp
   detect_command.cpp
   params_command.cpp
-  param_options.cpp)
+  param_options.cpp
+  input_options.cpp
+  progress.cpp)
 target_compile_definitions(lgmd PRIVATE LGMD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lgmd PRIVATE lgmd_io lgmd_core CLI11::CLI11 lgmd_warnings)

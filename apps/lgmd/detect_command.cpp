@@ -1,0 +1,137 @@
+// `lgmd detect`: runs the detector on a clip, an image sequence, raw camera frames or a camera.
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "exit_status.hpp"
+#include "input_options.hpp"
+#include "lgmd/io/frame_source.hpp"
+#include "lgmd/io/record_format.hpp"
+#include "lgmd/io/run_detector.hpp"
+#include "param_options.hpp"
+#include "progress.hpp"
+#include "stopwatch.hpp"
+
+namespace lgmd::cli {
+
+namespace {
+
+struct DetectOptions {
+  std::string input;
+  InputOptions in;
+  ParamOptions params;
+  std::string format = "csv";
+  std::string output = "-";
+  bool quiet = false;
+};
+
+// What the stderr summary reports.
+struct Tally {
+  std::int64_t frames = 0;
+  std::int64_t spikes = 0;
+  std::int64_t collisions = 0;
+  std::int64_t ffi_alarms = 0;
+  std::optional<std::uint32_t> first_collision;
+  void add(const Record& r) {
+    ++frames;
+    spikes += r.spike ? 1 : 0;
+    collisions += r.collision ? 1 : 0;
+    ffi_alarms += r.ffi_alarm ? 1 : 0;
+    if (r.collision && !first_collision) {
+      first_collision = r.frame;
+    }
+  }
+};
+
+void print_summary(const Tally& t, double seconds) {
+  std::fprintf(stderr, "lgmd detect: %lld frames in %.2f s (%.0f fps); ", static_cast<long long>(t.frames), seconds,
+               seconds > 0 ? static_cast<double>(t.frames) / seconds : 0.0);
+  if (t.first_collision) {
+    std::fprintf(stderr, "first collision at frame %u; ", *t.first_collision);
+  } else {
+    std::fprintf(stderr, "no collision; ");
+  }
+  std::fprintf(stderr, "%lld collision, %lld spike, %lld FFI-alarm frames\n", static_cast<long long>(t.collisions),
+               static_cast<long long>(t.spikes), static_cast<long long>(t.ffi_alarms));
+}
+
+struct OutputFile {
+  std::FILE* file = stdout;
+  explicit OutputFile(const std::string& path) {
+    if (path != "-") {
+      file = std::fopen(path.c_str(), "wb");
+      if (file == nullptr) {
+        throw std::runtime_error(path + ": cannot create output file");
+      }
+    }
+  }
+  ~OutputFile() {
+    if (file != stdout) {
+      std::fclose(file);
+    }
+  }
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+};
+
+void run(const DetectOptions& o) {
+  const io::RecordFormat format = io::parse_record_format(o.format);
+  const Params params = resolve_params(o.params);
+  std::unique_ptr<io::FrameSource> source = io::open_source(o.input, open_options(o.in));
+  OutputFile out(o.output);
+  io::RecordWriter writer(out.file, format);
+  Progress progress(!o.quiet, source->info().frames);
+  Tally tally;
+  const Stopwatch clock;
+  std::optional<std::string> input_error;
+  try {
+    io::run_detector(*source, params, [&](const Record& r) {
+      writer.write(r);
+      tally.add(r);
+      progress.update(tally.frames);
+    });
+  } catch (const io::InputError& e) {
+    input_error = e.what();  // the records so far are kept, then the error is reported
+  }
+  writer.flush();
+  progress.finish();
+  if (!o.quiet) {
+    print_summary(tally, clock.seconds());
+  }
+  if (input_error) {
+    throw ExitStatus(1, *input_error);
+  }
+}
+
+}  // namespace
+
+void add_detect_command(CLI::App& app) {
+  auto options = std::make_shared<DetectOptions>();
+  auto* cmd = app.add_subcommand("detect", "Run the LGMD detector on a clip or camera and print one record per frame");
+  cmd->add_option("INPUT", options->input,
+                  "Y4M file or - (Y4M on stdin), video file (mp4, avi, mkv, webm, ogv), folder or printf pattern "
+                  "of PGM/PNG images, raw YUYV with --yuyv, or a camera (/dev/video0)")
+      ->required();
+  add_input_options(*cmd, options->in);
+  add_param_options(*cmd, options->params);
+  cmd->add_option("--format", options->format, "Record format: csv or jsonl")
+      ->check(CLI::IsMember({"csv", "jsonl"}))
+      ->capture_default_str();
+  cmd->add_option("-o,--output", options->output, "Write records to FILE instead of stdout")->type_name("FILE");
+  cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary on stderr");
+  cmd->footer(
+      "Records: frame,K,kappa,ffi,spike,collision,ffi_alarm,command (spec/model.md).\n"
+      "Examples:\n"
+      "  lgmd detect clip.mp4 --resize 99x72 -o records.csv\n"
+      "  lgmd detect clip.y4m --set T_s=30 --set s_rule=rectified --format jsonl\n"
+      "  ffmpeg -i clip.mp4 -vf scale=99:72:flags=area,format=gray -f yuv4mpegpipe -strict -1 - | lgmd detect -\n"
+      "  lgmd detect ov7670.raw --yuyv --size 99x72\n"
+      "  lgmd detect /dev/video0 --resize 99x72");
+  cmd->callback([options] { run(*options); });
+}
+
+}  // namespace lgmd::cli

@@ -1,0 +1,34 @@
+// Parameter files (TOML, Table 1 names) and NAME=VALUE assignments from the command line.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "lgmd/core/params.hpp"
+
+namespace lgmd::io {
+
+/// A bad parameter file or assignment. what() is one line: "FILE:LINE: T_s: must not be negative".
+class ParamsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Reads a TOML file whose top-level keys (or whose [detector] table's keys) are Table 1 names and
+/// s_rule, applied on top of `base`. Unknown names, wrong types and invalid values are errors.
+Params load_params_file(const std::string& path, const Params& base = {});
+
+/// The same for TOML text already in memory; `source` names it in messages.
+Params parse_params_toml(std::string_view text, std::string_view source, const Params& base = {});
+
+/// Applies one "NAME=VALUE" (e.g. "T_s=30", "s_rule=rectified") to `params`.
+void apply_param_assignment(Params& params, std::string_view assignment);
+
+/// Sets parameter `name` from its text value ("30", "5", "rectified").
+void apply_param_text(Params& params, std::string_view name, std::string_view value);
+
+/// `params` as a TOML document with a comment per parameter (what `lgmd params` prints).
+std::string params_to_toml(const Params& params);
+
+}  // namespace lgmd::io

@@ -1,0 +1,165 @@
+#include "lgmd/io/params_file.hpp"
+
+#include <toml++/toml.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace lgmd::io {
+
+namespace {
+
+std::string describe(const Error& error) {
+  char buf[160];
+  format_error(error, buf, sizeof buf);
+  return buf;
+}
+
+std::size_t param_id(std::string_view name, std::string_view where) {
+  const ParamInfo* info = find_param(name);
+  if (info == nullptr) {
+    std::string known;
+    for (const ParamInfo& p : param_table()) {
+      known += known.empty() ? "" : ", ";
+      known += p.name;
+    }
+    throw ParamsError(std::string(where) + "unknown parameter '" + std::string(name) + "' (known: " + known + ")");
+  }
+  return static_cast<std::size_t>(info - param_table().data());
+}
+
+void set_number(Params& params, std::size_t id, double value, std::string_view where) {
+  if (Expected<bool> ok = set_param(params, id, value); !ok) {
+    throw ParamsError(std::string(where) + describe(ok.error()));
+  }
+}
+
+void set_choice(Params& params, std::size_t id, std::string_view value, std::string_view where) {
+  if (Expected<bool> ok = set_param_choice(params, id, value); !ok) {
+    throw ParamsError(std::string(where) + describe(ok.error()));
+  }
+}
+
+std::string location(std::string_view source, const toml::source_region& region) {
+  return std::string(source) + ":" + std::to_string(region.begin.line) + ": ";
+}
+
+void apply_table(Params& params, const toml::table& table, std::string_view source) {
+  for (const auto& [key, node] : table) {
+    const std::string where = location(source, node.source());
+    if (key.str() == "detector" && node.is_table()) {
+      apply_table(params, *node.as_table(), source);
+      continue;
+    }
+    const std::size_t id = param_id(key.str(), where);
+    const ParamInfo& info = param_table()[id];
+    if (info.kind == ParamKind::choice) {
+      if (!node.is_string()) {
+        throw ParamsError(where + std::string(info.name) + ": must be a string (literal or rectified)");
+      }
+      set_choice(params, id, node.as_string()->get(), where);
+    } else if (node.is_integer()) {
+      set_number(params, id, static_cast<double>(node.as_integer()->get()), where);
+    } else if (node.is_floating_point()) {
+      set_number(params, id, node.as_floating_point()->get(), where);
+    } else {
+      throw ParamsError(where + std::string(info.name) + ": must be a number");
+    }
+  }
+}
+
+}  // namespace
+
+Params parse_params_toml(std::string_view text, std::string_view source, const Params& base) {
+  Params params = base;
+  try {
+    const toml::table table = toml::parse(text, source);
+    apply_table(params, table, source);
+  } catch (const toml::parse_error& e) {
+    throw ParamsError(location(source, e.source()) + std::string(e.description()));
+  }
+  return params;
+}
+
+Params load_params_file(const std::string& path, const Params& base) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) {
+    throw ParamsError(path + ": cannot open parameter file");
+  }
+  std::string text;
+  char chunk[4096];
+  std::size_t got = 0;
+  while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) {
+    text.append(chunk, got);
+    if (text.size() > (1U << 20)) {
+      std::fclose(file);
+      throw ParamsError(path + ": parameter file is larger than 1 MiB");
+    }
+  }
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if (failed) {
+    throw ParamsError(path + ": cannot read parameter file");
+  }
+  return parse_params_toml(text, path, base);
+}
+
+void apply_param_text(Params& params, std::string_view name, std::string_view value) {
+  const std::string where = "--set " + std::string(name) + ": ";
+  const std::size_t id = param_id(name, "--set: ");
+  const ParamInfo& info = param_table()[id];
+  if (info.kind == ParamKind::choice) {
+    set_choice(params, id, value, "--set: ");
+    return;
+  }
+  double number = 0.0;
+  const char* end = value.data() + value.size();
+  const auto [ptr, ec] = std::from_chars(value.data(), end, number);
+  if (value.empty() || ec != std::errc() || ptr != end) {
+    throw ParamsError(where + "'" + std::string(value) + "' is not a number");
+  }
+  set_number(params, id, number, "--set: ");
+}
+
+void apply_param_assignment(Params& params, std::string_view assignment) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw ParamsError("--set: expected NAME=VALUE, got '" + std::string(assignment) + "'");
+  }
+  apply_param_text(params, assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+std::string params_to_toml(const Params& params) {
+  std::string out =
+      "# lgmd detector parameters (Zhao et al. 2018, Table 1; see spec/model.md).\n"
+      "# Use with `lgmd detect --params FILE`; override one with `--set NAME=VALUE`.\n\n";
+  for (std::size_t id = 0; id < param_table().size(); ++id) {
+    const ParamInfo& info = param_table()[id];
+    out += "# ";
+    out += info.description;
+    out += "\n";
+    out += info.name;
+    out += " = ";
+    const double value = get_param(params, id);
+    if (info.kind == ParamKind::choice) {
+      out += "\"";
+      out += info.choices[static_cast<std::size_t>(value)];
+      out += "\"";
+    } else {
+      char buf[32];
+      const auto result = std::to_chars(buf, buf + sizeof buf, value);
+      std::string text(buf, result.ptr);
+      // TOML needs a decimal point to read a real back as a float; integers stay integers.
+      if (info.kind == ParamKind::real && text.find_first_of(".eE") == std::string::npos) {
+        text += ".0";
+      }
+      out += text;
+    }
+    out += "\n\n";
+  }
+  return out;
+}
+
+}  // namespace lgmd::io
