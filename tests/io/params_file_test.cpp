@@ -1,0 +1,79 @@
+// TOML parameter files and --set assignments: every name, type and range error is reported.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "lgmd/io/params_file.hpp"
+
+namespace lgmd::io {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ParamsError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ParamsFile, PrintedDefaultsParseBackToTable1) {
+  EXPECT_EQ(parse_params_toml(params_to_toml(Params{}), "defaults"), Params{});
+  Params p;
+  p.T_s = 27.5;
+  p.n_sp = 3;
+  p.s_rule = SRule::rectified;
+  EXPECT_EQ(parse_params_toml(params_to_toml(p), "p"), p);
+  const std::string text = params_to_toml(Params{});
+  EXPECT_NE(text.find("T_s = 35.0"), std::string::npos);
+  EXPECT_NE(text.find("n_sp = 5\n"), std::string::npos);
+  EXPECT_NE(text.find("s_rule = \"literal\""), std::string::npos);
+  EXPECT_NE(text.find("# spiking threshold"), std::string::npos);
+}
+
+TEST(ParamsFile, FileOverridesOnlyWhatItNames) {
+  const Params p = parse_params_toml("T_s = 30\n[detector]\nC1 = 60.5\n", "f.toml");
+  Params expected;
+  expected.T_s = 30;
+  expected.C1 = 60.5;
+  EXPECT_EQ(p, expected);
+}
+
+TEST(ParamsFile, ErrorsNameFileLineAndReason) {
+  EXPECT_EQ(error_of([] { parse_params_toml("T_s = 30\nT_x = 1\n", "f.toml"); }),
+            "f.toml:2: unknown parameter 'T_x' (known: W_I, C_w, T_FFI, T_de, T_s, n_ref, n_sp, C1, C2, s_rule)");
+  EXPECT_EQ(error_of([] { parse_params_toml("T_s = -1\n", "f.toml"); }), "f.toml:1: T_s: must not be negative");
+  EXPECT_EQ(error_of([] { parse_params_toml("C2 = 0\n", "f.toml"); }), "f.toml:1: C2: must be greater than 0");
+  EXPECT_EQ(error_of([] { parse_params_toml("n_sp = 2.5\n", "f.toml"); }), "f.toml:1: n_sp: must be an integer");
+  EXPECT_EQ(error_of([] { parse_params_toml("T_s = nan\n", "f.toml"); }), "f.toml:1: T_s: must be a finite number");
+  EXPECT_EQ(error_of([] { parse_params_toml("T_s = \"high\"\n", "f.toml"); }), "f.toml:1: T_s: must be a number");
+  EXPECT_EQ(error_of([] { parse_params_toml("s_rule = 1\n", "f.toml"); }),
+            "f.toml:1: s_rule: must be a string (literal or rectified)");
+  EXPECT_EQ(error_of([] { parse_params_toml("s_rule = \"both\"\n", "f.toml"); }),
+            "f.toml:1: s_rule: must be literal or rectified");
+  EXPECT_NE(error_of([] { parse_params_toml("T_s = = 3\n", "f.toml"); }).find("f.toml:1:"), std::string::npos);
+  EXPECT_EQ(error_of([] { load_params_file("/nonexistent/p.toml"); }), "/nonexistent/p.toml: cannot open parameter file");
+}
+
+TEST(ParamsFile, Assignments) {
+  Params p;
+  apply_param_assignment(p, "T_s=30");
+  apply_param_assignment(p, "s_rule=rectified");
+  apply_param_assignment(p, "n_sp=2");
+  EXPECT_EQ(p.T_s, 30);
+  EXPECT_EQ(p.s_rule, SRule::rectified);
+  EXPECT_EQ(p.n_sp, 2);
+  EXPECT_EQ(error_of([&] { apply_param_assignment(p, "T_s"); }), "--set: expected NAME=VALUE, got 'T_s'");
+  EXPECT_EQ(error_of([&] { apply_param_assignment(p, "T_s=abc"); }), "--set T_s: 'abc' is not a number");
+  EXPECT_EQ(error_of([&] { apply_param_assignment(p, "T_s=3x"); }), "--set T_s: '3x' is not a number");
+  EXPECT_EQ(error_of([&] { apply_param_assignment(p, "T_s=nan"); }), "--set: T_s: must be a finite number");
+  EXPECT_EQ(error_of([&] { apply_param_assignment(p, "T_s=inf"); }), "--set: T_s: must be a finite number");
+  EXPECT_EQ(error_of([&] { apply_param_assignment(p, "n_sp=0"); }), "--set: n_sp: is below its minimum");
+  EXPECT_EQ(error_of([&] { apply_param_assignment(p, "bogus=1"); }).substr(0, 33), "--set: unknown parameter 'bogus' ");
+  EXPECT_EQ(p.T_s, 30) << "failed assignments leave the parameters unchanged";
+}
+
+}  // namespace
+}  // namespace lgmd::io
