@@ -15,6 +15,8 @@ add_library(lgmd_io STATIC
   src/yuyv.cpp
   src/opencv_source.cpp
   src/resize.cpp
+  src/input_file.cpp
+  src/gray.cpp
   src/run_detector.cpp)
 target_include_directories(lgmd_io PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE src)
 target_include_directories(lgmd_io SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})

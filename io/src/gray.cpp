@@ -1,0 +1,49 @@
+#include "gray.hpp"
+
+#include <cstdlib>
+#include <cstring>
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "sources.hpp"
+
+namespace lgmd::io::detail {
+
+bool to_gray(const cv::Mat& image, GrayImage& out) {
+  if (image.depth() != CV_8U || image.dims != 2) return false;
+  const int channels = image.channels();
+  if (channels != 1 && channels != 3 && channels != 4) return false;
+  out.resize(Size{image.cols, image.rows});
+  // A header over our own buffer: cvtColor/copyTo see a destination of the right size and type and write into it.
+  cv::Mat dst(image.rows, image.cols, CV_8UC1, out.pixels.data());
+  if (channels == 1) {
+    image.copyTo(dst);
+  } else {
+    cv::cvtColor(image, dst, channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+  }
+  return true;
+}
+
+void limit_opencv_image_size() {
+  static const bool done = [] {
+    const std::string side = std::to_string(kMaxSide);
+    const std::string pixels = std::to_string(static_cast<long long>(kMaxSide) * kMaxSide);
+    ::setenv("OPENCV_IO_MAX_IMAGE_WIDTH", side.c_str(), 0);
+    ::setenv("OPENCV_IO_MAX_IMAGE_HEIGHT", side.c_str(), 0);
+    ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", pixels.c_str(), 0);
+    return true;
+  }();
+  (void)done;
+}
+
+void quiet_opencv_log() {
+  static const bool done = [] {
+    if (std::getenv("OPENCV_LOG_LEVEL") == nullptr)
+      cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace lgmd::io::detail

@@ -1,0 +1,200 @@
+// PGM/PNG/PPM image sequences through OpenCV imgcodecs: a folder (sorted by name), a printf pattern, or one file.
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <opencv2/imgcodecs.hpp>
+
+#include "gray.hpp"
+#include "sources.hpp"
+
+namespace lgmd::io::detail {
+namespace {
+
+bool is_regular_file(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+bool has_image_extension(const std::string& name) {
+  const auto dot = name.find_last_of('.');
+  if (dot == std::string::npos) return false;
+  std::string ext = name.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == "pgm" || ext == "png" || ext == "ppm";
+}
+
+/// "frames/%04d.png" split around its one integer conversion; "%%" is a literal percent sign.
+struct Pattern {
+  std::string prefix;
+  std::string suffix;
+  bool zero_pad = false;
+  int width = 0;
+
+  [[nodiscard]] std::string path(std::int64_t index) const {
+    std::string number = std::to_string(index);
+    if (number.size() < static_cast<std::size_t>(width)) {
+      number.insert(0, static_cast<std::size_t>(width) - number.size(), zero_pad ? '0' : ' ');
+    }
+    return prefix + number + suffix;
+  }
+};
+
+Pattern parse_pattern(const std::string& text) {
+  Pattern pattern;
+  bool found = false;
+  std::string* part = &pattern.prefix;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '%') {
+      *part += text[i];
+      continue;
+    }
+    if (i + 1 < text.size() && text[i + 1] == '%') {
+      *part += '%';
+      ++i;
+      continue;
+    }
+    std::size_t j = i + 1;
+    bool zero = false;
+    if (j < text.size() && text[j] == '0') {
+      zero = true;
+      ++j;
+    }
+    int width = 0;
+    while (j < text.size() && text[j] >= '0' && text[j] <= '9' && width < 100) width = width * 10 + (text[j++] - '0');
+    if (found || j >= text.size() || (text[j] != 'd' && text[j] != 'i' && text[j] != 'u') || width > 20) {
+      throw input_error(text, "not an image pattern (need exactly one integer conversion, e.g. frames/%04d.png)");
+    }
+    found = true;
+    pattern.zero_pad = zero;
+    pattern.width = width;
+    part = &pattern.suffix;
+    i = j;
+  }
+  if (!found)
+    throw input_error(text, "not an image pattern (need exactly one integer conversion, e.g. frames/%04d.png)");
+  return pattern;
+}
+
+class ImageSequence final : public FrameSource {
+ public:
+  /// `path_of(i)` is the file of frame i, or "" after the last frame.
+  ImageSequence(std::string name, std::function<std::string(std::int64_t)> path_of, std::optional<std::int64_t> frames)
+      : path_of_(std::move(path_of)) {
+    limit_opencv_image_size();
+    quiet_opencv_log();
+    info_.name = std::move(name);
+    info_.frames = frames;
+    // Decode the first image now: it fixes the stream's size, and a bad first file fails at open.
+    if (!decode(path_of_(0), pending_)) throw input_error(info_.name, "no images");
+    info_.size = pending_.size;
+    have_pending_ = true;
+  }
+
+  [[nodiscard]] const SourceInfo& info() const override { return info_; }
+  [[nodiscard]] std::int64_t next_frame() const override { return next_; }
+
+  bool read(GrayImage& out) override {
+    if (have_pending_) {
+      std::swap(out, pending_);  // swaps buffers: no copy, no allocation
+      have_pending_ = false;
+    } else if (!decode(path_of_(next_), out)) {
+      return false;
+    }
+    ++next_;
+    return true;
+  }
+
+ private:
+  bool decode(const std::string& path, GrayImage& out) {
+    if (path.empty()) return false;
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (file == nullptr) throw frame_error(path, next_, std::string("cannot open (") + std::strerror(errno) + ")");
+    bytes_.clear();
+    std::uint8_t chunk[65536];
+    for (;;) {
+      const std::size_t n = std::fread(chunk, 1, sizeof chunk, file);
+      bytes_.insert(bytes_.end(), chunk, chunk + n);
+      if (n < sizeof chunk) break;
+    }
+    const bool read_failed = std::ferror(file) != 0;
+    std::fclose(file);
+    if (read_failed) throw frame_error(path, next_, "read error");
+    bool decoded = false;
+    try {
+      // IMREAD_ANYCOLOR: 8-bit gray stays gray; colour (alpha dropped) comes as BGR, which to_gray converts.
+      cv::imdecode(cv::Mat(1, static_cast<int>(bytes_.size()), CV_8UC1, bytes_.data()), cv::IMREAD_ANYCOLOR, &decoded_);
+      decoded = !decoded_.empty();
+    } catch (const cv::Exception&) {
+      decoded = false;
+    }
+    if (!decoded) throw frame_error(path, next_, "cannot decode image (corrupt, or larger than 8192x8192)");
+    if (next_ > 0 && !(Size{decoded_.cols, decoded_.rows} == info_.size)) {
+      throw frame_error(path, next_,
+                        "image size " + size_text(Size{decoded_.cols, decoded_.rows}) +
+                            " differs from the first image's " + size_text(info_.size));
+    }
+    if (!to_gray(decoded_, out)) throw frame_error(path, next_, "unsupported pixel format");
+    return true;
+  }
+
+  std::function<std::string(std::int64_t)> path_of_;
+  SourceInfo info_;
+  std::vector<std::uint8_t> bytes_;
+  cv::Mat decoded_;
+  GrayImage pending_;
+  bool have_pending_ = false;
+  std::int64_t next_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> open_image_folder(const std::string& path) {
+  std::vector<std::string> files;
+  std::error_code error;
+  for (std::filesystem::directory_iterator it(path, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (has_image_extension(name) && is_regular_file(it->path().string())) files.push_back(it->path().string());
+  }
+  if (error) throw input_error(path, "cannot list folder (" + error.message() + ")");
+  if (files.empty()) throw input_error(path, "no .pgm, .png or .ppm images in the folder");
+  std::sort(files.begin(), files.end());
+  const auto count = static_cast<std::int64_t>(files.size());
+  return std::make_unique<ImageSequence>(
+      path,
+      [files = std::move(files)](std::int64_t i) {
+        return i < static_cast<std::int64_t>(files.size()) ? files[static_cast<std::size_t>(i)] : std::string();
+      },
+      count);
+}
+
+std::unique_ptr<FrameSource> open_image_file(const std::string& path) {
+  return std::make_unique<ImageSequence>(
+      path, [path](std::int64_t i) { return i == 0 ? path : std::string(); }, 1);
+}
+
+std::unique_ptr<FrameSource> open_image_pattern(const std::string& text) {
+  const Pattern pattern = parse_pattern(text);
+  std::int64_t start = 0;
+  if (!is_regular_file(pattern.path(0))) {
+    if (!is_regular_file(pattern.path(1))) {
+      throw input_error(text,
+                        "no image at index 0 or 1 (looked for " + pattern.path(0) + " and " + pattern.path(1) + ")");
+    }
+    start = 1;
+  }
+  // The sequence ends at the first missing index; count it now so progress can be shown.
+  std::int64_t count = 0;
+  while (is_regular_file(pattern.path(start + count))) ++count;
+  return std::make_unique<ImageSequence>(
+      text, [pattern, start, count](std::int64_t i) { return i < count ? pattern.path(start + i) : std::string(); },
+      count);
+}
+
+}  // namespace lgmd::io::detail
