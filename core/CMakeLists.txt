@@ -2,6 +2,7 @@
 add_library(lgmd_core STATIC
   src/detector.cpp
   src/error.cpp
+  src/integer_detector.cpp
   src/params.cpp
   src/record.cpp)
 target_include_directories(lgmd_core PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE src)

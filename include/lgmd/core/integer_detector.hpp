@@ -1,0 +1,95 @@
+// The LGMD network in fixed point (model.md, "Integer path"): one source for host and Cortex-M4.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "lgmd/core/error.hpp"
+#include "lgmd/core/frame_view.hpp"
+#include "lgmd/core/params.hpp"
+#include "lgmd/core/record.hpp"
+
+namespace lgmd {
+
+/// Largest W_I the integer path accepts (W_I is held in Q16 in 32 bits).
+inline constexpr double kIntegerMaxWI = 64.0;
+
+/// The detector of lgmd::Detector computed with integers per cell. Same API style: a caller-supplied
+/// workspace of workspace_words(size) 32-bit words, Expected errors, no heap, no exceptions.
+///
+/// Per cell it is exact integer arithmetic (P, I in Q20, S and Ce in Q(q_s), G as the product S * Ce);
+/// the few per-frame scalars (omega, K, kappa) use only IEEE-754 +, -, *, / and conversions, so
+/// host and target give the same bits when built with -ffp-contract=off (no libm is used).
+/// Record values are decimals, so they print the same everywhere (format_integer_record_csv):
+/// K to 4 decimals (whole numbers from 1e11, saturating just below 1e15), kappa to 6, ffi to 4.
+///
+/// The workspace holds, for W x H frames (n = W * H cells):
+///   - S_f for the whole frame, int32 (n words): omega needs max|Ce_f| before any G_f, so Ce is
+///     computed twice from the stored S (pass 1 finds max|Ce|, pass 2 forms G), never stored;
+///   - L_{f-1} and L_{f-2}, uint8 (2 * ceil(n / 4) words): P_f = L_f - L_{f-1} and
+///     P_{f-1} = L_{f-1} - L_{f-2} are formed row by row, so no P map is kept;
+///   - a ring of 5 rows of P_{f-1} and 2 rows of vertical sums for the 5 x 5 inhibition
+///     (7 * (W + 4) words), and one row of 3-row column sums for the 3 x 3 Ce (W + 2 words).
+/// At 99 x 72 that is 11,512 words = 46,048 bytes.
+class IntegerDetector {
+ public:
+  /// Words of workspace needed for frames of `size`.
+  static std::size_t workspace_words(Size size);
+
+  /// Checks the size and the parameters (W_I <= kIntegerMaxWI, and small enough that S fits for
+  /// this size), then builds a detector in its reset state over `workspace`.
+  static Expected<IntegerDetector> create(Size size, const Params& params, std::span<std::int32_t> workspace);
+
+  IntegerDetector() = default;
+
+  /// Runs one frame through the network. Fails only if the frame's size differs or its data is null.
+  Expected<Record> step(const FrameView& frame);
+
+  /// Forgets all history: the next frame is frame 0 again.
+  void reset();
+
+  /// Replaces the parameters (live tuning); history is kept. Rejects invalid parameters.
+  Expected<bool> set_params(const Params& params);
+
+  [[nodiscard]] const Params& params() const { return params_; }
+  [[nodiscard]] Size size() const { return size_; }
+  /// Frames processed since construction or reset().
+  [[nodiscard]] std::uint32_t frames() const { return frame_index_; }
+  /// Fractional bits of S and Ce for the current parameters (12 at Table 1 and 99 x 72).
+  [[nodiscard]] int s_fraction_bits() const { return q_s_; }
+
+ private:
+  Expected<bool> derive(const Params& params);
+  void load_p_row(const FrameView& frame, int row);
+  void s_row(const FrameView& frame, int row);
+  void ce_row(int row, std::int32_t* ce9) const;
+
+  Params params_{};
+  Size size_{};
+  std::int32_t* s_ = nullptr;           // S_f, n words, Q(q_s_)
+  std::uint8_t* luma_prev_ = nullptr;   // L_{f-1}
+  std::uint8_t* luma_prev2_ = nullptr;  // L_{f-2}, overwritten row by row with L_f during a step
+  std::int32_t* p_ring_ = nullptr;      // 5 rows of P_{f-1}, each W + 4 with 2 zero cells each side
+  std::int32_t* v1_ = nullptr;          // P_{f-1}(y-1) + P_{f-1}(y+1), W + 4
+  std::int32_t* v2_ = nullptr;          // P_{f-1}(y-2) + P_{f-1}(y+2), W + 4
+  std::int32_t* colsum_ = nullptr;      // S(y-1) + S(y) + S(y+1), W + 2 with a zero cell each side
+  std::size_t words_ = 0;
+  std::uint64_t p_prev_abs_sum_ = 0;  // sum |P_{f-1}| of the step in progress
+  std::int32_t w_i_q16_ = 0;          // W_I in Q16
+  int q_s_ = 0;                       // fractional bits of S
+  std::uint32_t frame_index_ = 0;
+  int spike_run_ = 0;
+};
+
+/// The text std::to_chars (shortest round-trip) gives for the double nearest to `value` rounded
+/// to `decimals` decimal places (0..9), for |value| * 10^decimals < 1e15. The integer path's
+/// Record values are such doubles, so this matches lgmd::io::format_record on the host
+/// and needs no double-to-text conversion on the target. Returns the length; 0 if it does not fit.
+std::size_t format_decimal(double value, int decimals, char* out, std::size_t capacity);
+
+/// One CSV record line of the integer path ("0,0,0,0,0,0,0,cruise\n", the columns of `lgmd detect`).
+/// Returns the length; 0 if `capacity` is too small (96 always suffices).
+std::size_t format_integer_record_csv(const Record& record, char* out, std::size_t capacity);
+
+}  // namespace lgmd
