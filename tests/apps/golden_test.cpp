@@ -15,7 +15,13 @@ namespace {
 std::string shared(const std::string& name) { return std::string(LGMD_SHARED_DATA) + "/" + name; }
 
 std::vector<Record> detect(const std::string& clip, const std::string& extra = "") {
-  const CommandResult r = run_lgmd("detect -q --resize 99x72 " + extra + " '" + clip + "'");
+  // Appended piece by piece: GCC 12 at -O3 warns falsely (-Wrestrict) on a chain of operator+.
+  std::string args = "detect -q --resize 99x72 ";
+  args += extra;
+  args += " '";
+  args += clip;
+  args += "'";
+  const CommandResult r = run_lgmd(args);
   EXPECT_EQ(r.status, 0) << r.err;
   return io::parse_records(r.out, clip);
 }
