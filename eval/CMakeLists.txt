@@ -1,0 +1,13 @@
+# lgmd_eval: labelled-clip manifests, scoring of records, the parallel clip runner and the reports.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(lgmd_eval STATIC
+  src/manifest.cpp
+  src/metrics.cpp
+  src/parallel.cpp
+  src/report.cpp
+  src/run_clips.cpp)
+target_include_directories(lgmd_eval PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(lgmd_eval PUBLIC lgmd_core lgmd_io nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE lgmd_warnings)
