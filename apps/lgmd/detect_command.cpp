@@ -99,7 +99,7 @@ void run(const DetectOptions& o) {
   }
   writer.flush();
   progress.finish();
-  if (!o.quiet) {
+  if (!o.quiet && (tally.frames > 0 || !input_error)) {
     print_summary(tally, clock.seconds());
   }
   if (input_error) {
@@ -130,7 +130,7 @@ void add_detect_command(CLI::App& app) {
       "  lgmd detect clip.y4m --set T_s=30 --set s_rule=rectified --format jsonl\n"
       "  ffmpeg -i clip.mp4 -vf scale=99:72:flags=area,format=gray -f yuv4mpegpipe -strict -1 - | lgmd detect -\n"
       "  lgmd detect ov7670.raw --yuyv --size 99x72\n"
-      "  lgmd detect /dev/video0 --resize 99x72");
+      "  lgmd detect /dev/video0 --resize 99x72\n");
   cmd->callback([options] { run(*options); });
 }
 

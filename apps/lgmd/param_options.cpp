@@ -5,7 +5,8 @@
 namespace lgmd::cli {
 
 void add_param_options(CLI::App& command, ParamOptions& options) {
-  command.add_option("--params", options.file, "TOML file of detector parameters (see `lgmd params`)");
+  command.add_option("--params", options.file, "TOML file of detector parameters (see `lgmd params`)")
+      ->type_name("FILE");
   command.add_option("--set", options.sets, "Override one parameter, e.g. --set T_s=30 --set s_rule=rectified")
       ->type_name("NAME=VALUE")
       ->allow_extra_args(false);

@@ -12,7 +12,7 @@ void add_params_command(CLI::App& app) {
   cmd->footer(
       "Examples:\n"
       "  lgmd params > my.toml                 # Table 1 defaults, ready to edit\n"
-      "  lgmd params --params my.toml --set T_s=30   # the values a run would use");
+      "  lgmd params --params my.toml --set T_s=30   # the values a run would use\n");
   auto options = std::make_shared<ParamOptions>();
   add_param_options(*cmd, *options);
   cmd->callback([options] {
