@@ -1,0 +1,7 @@
+# lgmd_link_host: termios serial ports, UDP, and the sinks `lgmd detect` writes records to (Linux).
+add_library(lgmd_link_host STATIC
+  serial_port.cpp
+  udp.cpp
+  sinks.cpp)
+target_include_directories(lgmd_link_host PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(lgmd_link_host PUBLIC lgmd_link PRIVATE lgmd_warnings)

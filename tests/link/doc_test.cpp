@@ -1,0 +1,60 @@
+// The worked example in docs/link-protocol.md must be what the encoder writes.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "lgmd/link/protocol.hpp"
+
+namespace lgmd::link {
+namespace {
+
+std::string hex(std::span<const std::uint8_t> bytes) {
+  std::string s;
+  char b[4];
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::snprintf(b, sizeof b, i + 1 < bytes.size() ? "%02X " : "%02X", bytes[i]);
+    s += b;
+  }
+  return s;
+}
+
+// The hex between the "example-frame" markers, whitespace collapsed to single spaces.
+std::string doc_hex() {
+  std::ifstream file(std::string(LGMD_SOURCE_DIR) + "/docs/link-protocol.md");
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string s = text.str();
+  const std::string open = "<!-- example-frame -->\n```\n";
+  const auto begin = s.find(open);
+  const auto end = s.find("```", begin + open.size());
+  if (begin == std::string::npos || end == std::string::npos) {
+    return "(markers not found)";
+  }
+  std::istringstream in(s.substr(begin + open.size(), end - begin - open.size()));
+  std::string word;
+  std::string out;
+  while (in >> word) {
+    out += (out.empty() ? "" : " ") + word;
+  }
+  return out;
+}
+
+TEST(Doc, WorkedExampleFrameIsTheEncodersOutput) {
+  Record r;
+  r.frame = 42;
+  r.K = 51234.5;
+  r.kappa = 0.40625;
+  r.ffi = 3.5;
+  r.spike = true;
+  r.command = Command::cruise;
+  Encoder encoder;
+  std::uint8_t out[kMaxFrame];
+  const std::size_t n = encoder.encode(r, out);
+  EXPECT_EQ(doc_hex(), hex({out, n}));
+}
+
+}  // namespace
+}  // namespace lgmd::link
