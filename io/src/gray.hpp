@@ -16,7 +16,8 @@ bool to_gray(const cv::Mat& image, GrayImage& out);
 /// user set the OPENCV_IO_MAX_IMAGE_* variables). Must run before the first decode; idempotent.
 void limit_opencv_image_size();
 
-/// Silences OpenCV's own log lines (we report errors ourselves in one line) unless OPENCV_LOG_LEVEL is set.
+/// Silences OpenCV's and FFmpeg's own log lines (we report errors ourselves, in one line), unless the user set
+/// OPENCV_LOG_LEVEL / OPENCV_FFMPEG_LOGLEVEL / OPENCV_FFMPEG_DEBUG. Must run before the first video is opened.
 void quiet_opencv_log();
 
 }  // namespace lgmd::io::detail

@@ -129,7 +129,8 @@ class ImageSequence final : public FrameSource {
     bool decoded = false;
     try {
       // IMREAD_ANYCOLOR: 8-bit gray stays gray; colour (alpha dropped) comes as BGR, which to_gray converts.
-      cv::imdecode(cv::Mat(1, static_cast<int>(bytes_.size()), CV_8UC1, bytes_.data()), cv::IMREAD_ANYCOLOR, &decoded_);
+      // A fresh Mat each time: imdecode into a placeholder leaves the old image there when decoding fails.
+      decoded_ = cv::imdecode(cv::Mat(1, static_cast<int>(bytes_.size()), CV_8UC1, bytes_.data()), cv::IMREAD_ANYCOLOR);
       decoded = !decoded_.empty();
     } catch (const cv::Exception&) {
       decoded = false;

@@ -20,6 +20,7 @@ using detail::quoted;
 
 constexpr std::size_t kMaxHeaderLine = 4096;  // ffmpeg writes < 100 bytes; X comments may add some
 constexpr std::size_t kMaxFrameLine = 1024;
+constexpr std::size_t kShownBytes = 16;  // of a non-Y4M file, in the message
 constexpr std::string_view kMagic = "YUV4MPEG2";
 constexpr std::string_view kFrame = "FRAME";
 
@@ -145,24 +146,27 @@ class Y4mSource final : public FrameSource {
  private:
   std::string read_stream_header() {
     std::string line;
+    bool not_y4m = false;
     for (;;) {
       const int c = file_.get();
       if (c < 0) {
         if (line.empty()) throw input_error(info_.name, "empty input (no Y4M header)");
-        if (line.size() < kMagic.size() || line.compare(0, kMagic.size(), kMagic) != 0) break;
-        throw input_error(info_.name, "truncated Y4M header (no end of line)");
+        if (line.size() < kMagic.size() || line.compare(0, kMagic.size(), kMagic) != 0) not_y4m = true;
+        if (!not_y4m) throw input_error(info_.name, "truncated Y4M header (no end of line)");
+        break;
       }
       if (c == '\n') break;
       line += static_cast<char>(c);
-      // Check the magic as soon as it can be wrong, so a big non-Y4M file is rejected quickly.
-      if (line.size() <= kMagic.size() && line.back() != kMagic[line.size() - 1]) break;
-      if (line.size() == kMagic.size() + 1 && line.back() != ' ') break;
+      // Check the magic as soon as it can be wrong, so a big non-Y4M file is rejected quickly; keep a few more
+      // bytes only to show them in the message.
+      if (line.size() <= kMagic.size() && line.back() != kMagic[line.size() - 1]) not_y4m = true;
+      if (line.size() == kMagic.size() + 1 && line.back() != ' ') not_y4m = true;
+      if (not_y4m && line.size() >= kShownBytes) break;
       if (line.size() > kMaxHeaderLine) {
         throw input_error(info_.name, "Y4M header longer than " + std::to_string(kMaxHeaderLine) + " bytes");
       }
     }
-    if (line.size() < kMagic.size() || line.compare(0, kMagic.size(), kMagic) != 0 ||
-        (line.size() > kMagic.size() && line[kMagic.size()] != ' ')) {
+    if (not_y4m || line.size() < kMagic.size()) {
       throw input_error(info_.name, "not a Y4M file (no YUV4MPEG2 header; starts with " + quoted(line) + ")");
     }
     return line.substr(kMagic.size());

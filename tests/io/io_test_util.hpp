@@ -1,0 +1,95 @@
+// Helpers for the io tests: a private temporary folder, byte files, and reading a whole source.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "lgmd/io/frame_source.hpp"
+
+namespace lgmd::io::test {
+
+using Bytes = std::vector<std::uint8_t>;
+
+/// A fresh folder under the system temp dir, removed with everything in it at the end of the test.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string("lgmd-io-") + (info ? info->test_suite_name() : "x") + "-" +
+                       (info ? info->name() : "x") + "-" + std::to_string(::getpid());
+    for (auto& c : name) {
+      if (c == '/') c = '_';
+    }
+    path_ = std::filesystem::temp_directory_path() / name;
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
+  [[nodiscard]] std::string str() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline void write_file(const std::string& path, const Bytes& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+}
+
+inline Bytes read_file(const std::string& path) {
+  Bytes bytes;
+  if (std::FILE* file = std::fopen(path.c_str(), "rb")) {
+    std::uint8_t chunk[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.insert(bytes.end(), chunk, chunk + n);
+    std::fclose(file);
+  }
+  return bytes;
+}
+
+inline void append(Bytes& out, const std::string& text) {
+  out.insert(out.end(), text.begin(), text.end());
+}
+
+/// Pixel value for (x, y) of frame k in the test patterns: distinct across positions and frames.
+inline std::uint8_t pattern_pixel(int x, int y, int k) {
+  return static_cast<std::uint8_t>((x * 7 + y * 13 + k * 29) & 0xff);
+}
+
+/// Reads every frame of `source` (copies of their pixels).
+inline std::vector<Bytes> read_all(FrameSource& source) {
+  std::vector<Bytes> frames;
+  GrayImage image;
+  while (source.read(image)) {
+    EXPECT_EQ(image.size, source.info().size);
+    frames.push_back(image.pixels);
+  }
+  return frames;
+}
+
+/// The what() of the InputError that `f` throws, or "" (and a test failure) if it throws none.
+template <typename F>
+std::string input_error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return {};
+}
+
+}  // namespace lgmd::io::test
