@@ -1,0 +1,52 @@
+# firmware/: the detector on the STM32F407 (cross build, `firmware` preset) and its host-side tools.
+if(CMAKE_CROSSCOMPILING)
+  set(LGMD_FW_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/linker.ld)
+  # The C start-up and semihosting files get C warnings (lgmd_warnings holds C++-only flags).
+  add_library(lgmd_fw_startup OBJECT src/startup.c)
+  add_library(lgmd_fw_semihosting OBJECT src/semihosting.c)
+  foreach(lib lgmd_fw_startup lgmd_fw_semihosting)
+    target_compile_options(${lib} PRIVATE -Wall -Wextra -fstack-usage $<$<BOOL:${LGMD_WERROR}>:-Werror>)
+  endforeach()
+  # lgmd_firmware_image(NAME SOURCES...): an ELF in the build folder's top, with a map file.
+  function(lgmd_firmware_image name)
+    add_executable(${name} src/main.cpp $<TARGET_OBJECTS:lgmd_fw_startup> ${ARGN})
+    target_link_libraries(${name} PRIVATE lgmd_core lgmd_core_warnings m)
+    target_include_directories(${name} PRIVATE src)
+    target_compile_options(${name} PRIVATE -fstack-usage)
+    target_link_options(${name} PRIVATE -T${LGMD_FW_LINKER_SCRIPT} -Wl,--print-memory-usage
+                        -Wl,-Map=${CMAKE_BINARY_DIR}/${name}.map)
+    # Linked with the C driver: no exceptions, RTTI or new, so no libstdc++ is needed.
+    set_target_properties(${name} PROPERTIES SUFFIX .elf LINKER_LANGUAGE C RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                                             LINK_DEPENDS ${LGMD_FW_LINKER_SCRIPT})
+  endfunction()
+  target_compile_options(lgmd_core PRIVATE -fstack-usage)
+
+  lgmd_firmware_image(lgmd-firmware src/board_qemu.cpp $<TARGET_OBJECTS:lgmd_fw_semihosting> src/y4m_stream.cpp src/record_output.cpp)
+  lgmd_firmware_image(lgmd-firmware-stm32f407 src/board_stm32f407.cpp)
+
+  # firmware-bench: instructions per 99x72 frame under QEMU, counted by our TCG plugin (a host .so).
+  find_program(LGMD_HOST_CC NAMES gcc cc)
+  set(plugin ${CMAKE_BINARY_DIR}/insn_count.so)
+  add_custom_command(OUTPUT ${plugin}
+    COMMAND ${LGMD_HOST_CC} -shared -fPIC -O2 -Wall -Wextra -Werror -o ${plugin} ${CMAKE_CURRENT_SOURCE_DIR}/tools/insn_count.c
+    DEPENDS tools/insn_count.c COMMENT "Building the TCG instruction-counting plugin (host)")
+  add_custom_target(insn_count_plugin ALL DEPENDS ${plugin})
+  add_custom_target(firmware-bench
+    COMMAND ${PROJECT_SOURCE_DIR}/script/firmware-bench --build-dir ${CMAKE_BINARY_DIR} --no-build
+    DEPENDS lgmd-firmware insn_count_plugin USES_TERMINAL)
+else()
+  # The QEMU board's loop and CSV on the host: what script/firmware-test compares the firmware with.
+  add_executable(lgmd-firmware-host src/main.cpp src/board_host.cpp src/y4m_stream.cpp src/record_output.cpp)
+  target_link_libraries(lgmd-firmware-host PRIVATE lgmd_core lgmd_core_warnings)
+  target_include_directories(lgmd-firmware-host PRIVATE src)
+  target_compile_options(lgmd-firmware-host PRIVATE -ffp-contract=off -fno-exceptions -fno-rtti)
+
+  # With the ARM toolchain and QEMU present, the firmware's end-to-end check runs under ctest too.
+  find_program(LGMD_ARM_GCC arm-none-eabi-gcc)
+  find_program(LGMD_QEMU_ARM qemu-system-arm)
+  if(LGMD_TESTS AND LGMD_ARM_GCC AND LGMD_QEMU_ARM)
+    add_test(NAME firmware_qemu_matches_host
+             COMMAND ${PROJECT_SOURCE_DIR}/script/firmware-test --host-tool $<TARGET_FILE:lgmd-firmware-host>)
+    set_tests_properties(firmware_qemu_matches_host PROPERTIES TIMEOUT 900 RUN_SERIAL ON)
+  endif()
+endif()

@@ -1,0 +1,101 @@
+// QEMU board (netduinoplus2): the clip named by -append is read by semihosting, records go to the
+// host's stdout, errors to its stderr, and the exit status to QEMU's own (SYS_EXIT_EXTENDED).
+#include <cstdint>
+#include <cstring>
+
+#include "board.hpp"
+#include "record_output.hpp"
+#include "semihosting.h"
+#include "y4m_stream.hpp"
+
+namespace lgmd::fw {
+
+namespace {
+
+int g_input = -1;
+int g_stdout = -1;
+std::uint8_t g_luma[99 * 72];
+Size g_size{};
+
+std::size_t read_input(void* /*context*/, std::uint8_t* buf, std::size_t len) {
+  return sh_read(g_input, buf, len);
+}
+
+bool write_stdout(const char* text, std::size_t len) {
+  return sh_write(g_stdout, text, len) == 0;
+}
+
+Y4mStream g_stream(read_input, nullptr);
+CsvOutput g_csv(write_stdout);
+
+// The first argument after the kernel's name, with surrounding spaces removed; "" if none.
+const char* clip_argument(char* line) {
+  char* at = line;
+  while (*at == ' ') ++at;
+  while (*at != ' ' && *at != '\0') ++at;  // the kernel (ELF) name
+  while (*at == ' ') ++at;
+  char* end = at + std::strlen(at);
+  while (end > at && (end[-1] == ' ' || end[-1] == '\n')) *--end = '\0';
+  return at;
+}
+
+}  // namespace
+
+Expected<Size> board_start(int /*argc*/, char** /*argv*/) {
+  g_stdout = sh_open_console(0);
+  static char line[512];
+  if (sh_command_line(line, sizeof line) != 0) {
+    board_finish(kUsage, "usage: qemu-system-arm ... -kernel lgmd-firmware.elf -append CLIP.y4m");
+  }
+  const char* path = clip_argument(line);
+  if (*path == '\0') {
+    board_finish(kUsage, "usage: qemu-system-arm ... -kernel lgmd-firmware.elf -append CLIP.y4m");
+  }
+  g_input = sh_open_read(path);
+  if (g_input < 0) {
+    return Error{"input", "cannot open the file named by -append"};
+  }
+  Expected<Size> size = g_stream.open();
+  if (!size) {
+    return size;
+  }
+  if (static_cast<std::size_t>(size->width) * static_cast<std::size_t>(size->height) > sizeof g_luma) {
+    return Error{"frame size", "is too large for the firmware's 99x72 buffers"};
+  }
+  g_size = *size;
+  g_csv.header();
+  return size;
+}
+
+Expected<bool> board_next_frame(FrameView& frame) {
+  Expected<bool> got = g_stream.next(g_luma, sizeof g_luma);
+  if (got && *got) {
+    frame = FrameView::gray(g_luma, g_size);
+  }
+  return got;
+}
+
+void board_publish(const Record& record) {
+  g_csv.record(record);
+}
+
+void board_finish(int status, const char* message) {
+  const bool written = g_csv.flush();
+  if (message != nullptr || !written) {
+    const int err = sh_open_console(1);
+    const char* text = message != nullptr ? message : "output: cannot write records";
+    sh_write(err, "lgmd-firmware: error: ", 22);
+    sh_write(err, text, std::strlen(text));
+    sh_write(err, "\n", 1);
+    if (status == kOk) {
+      status = kBadInput;
+    }
+  }
+  sh_exit(status);
+}
+
+}  // namespace lgmd::fw
+
+extern "C" void board_fault() {
+  lgmd::fw::board_finish(lgmd::fw::kFault, "fault: unexpected exception");
+}

@@ -1,0 +1,102 @@
+/* A QEMU TCG plugin (plugin API version 1, QEMU 7.2) that counts guest instructions exactly and
+ * splits the count at a marker address: with mark=ADDR (the firmware's lgmd_frame_done), it prints
+ * the instructions executed between consecutive marks, i.e. per frame. Debian ships no qemu-plugin.h,
+ * so the few API declarations used are repeated here from QEMU 7.2's include/qemu/qemu-plugin.h.
+ *
+ *   qemu-system-arm ... -plugin ./insn_count.so,mark=0x08000abc -d plugin
+ * prints "insn_count: frames N total T min A mean M max B" (frames = intervals between marks).
+ */
+#include <inttypes.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef uint64_t qemu_plugin_id_t;
+struct qemu_plugin_tb;
+struct qemu_plugin_insn;
+typedef struct qemu_info_t qemu_info_t; /* only passed through */
+
+enum qemu_plugin_cb_flags { QEMU_PLUGIN_CB_NO_REGS, QEMU_PLUGIN_CB_R_REGS, QEMU_PLUGIN_CB_RW_REGS };
+enum qemu_plugin_op { QEMU_PLUGIN_INLINE_ADD_U64 };
+
+typedef void (*qemu_plugin_vcpu_tb_trans_cb_t)(qemu_plugin_id_t id, struct qemu_plugin_tb* tb);
+typedef void (*qemu_plugin_vcpu_udata_cb_t)(unsigned int vcpu_index, void* userdata);
+typedef void (*qemu_plugin_udata_cb_t)(qemu_plugin_id_t id, void* userdata);
+
+void qemu_plugin_register_vcpu_tb_trans_cb(qemu_plugin_id_t id, qemu_plugin_vcpu_tb_trans_cb_t cb);
+size_t qemu_plugin_tb_n_insns(const struct qemu_plugin_tb* tb);
+struct qemu_plugin_insn* qemu_plugin_tb_get_insn(const struct qemu_plugin_tb* tb, size_t idx);
+uint64_t qemu_plugin_insn_vaddr(const struct qemu_plugin_insn* insn);
+void qemu_plugin_register_vcpu_insn_exec_inline(struct qemu_plugin_insn* insn, enum qemu_plugin_op op, void* ptr,
+                                                uint64_t imm);
+void qemu_plugin_register_vcpu_insn_exec_cb(struct qemu_plugin_insn* insn, qemu_plugin_vcpu_udata_cb_t cb,
+                                            enum qemu_plugin_cb_flags flags, void* userdata);
+void qemu_plugin_register_atexit_cb(qemu_plugin_id_t id, qemu_plugin_udata_cb_t cb, void* userdata);
+void qemu_plugin_outs(const char* string);
+
+__attribute__((visibility("default"))) int qemu_plugin_version = 1;
+
+static uint64_t g_count; /* instructions executed (single vCPU) */
+static uint64_t g_mark;  /* marker address, 0 = none */
+static uint64_t g_last;  /* count at the previous mark */
+static uint64_t g_marks; /* marks seen */
+static uint64_t g_min = UINT64_MAX, g_max, g_sum;
+
+static void on_mark(unsigned int vcpu, void* userdata) {
+  (void)vcpu;
+  (void)userdata;
+  if (g_marks > 0) {
+    const uint64_t frame = g_count - g_last;
+    g_min = frame < g_min ? frame : g_min;
+    g_max = frame > g_max ? frame : g_max;
+    g_sum += frame;
+  }
+  g_last = g_count;
+  ++g_marks;
+}
+
+static void on_translate(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
+  (void)id;
+  const size_t n = qemu_plugin_tb_n_insns(tb);
+  for (size_t i = 0; i < n; ++i) {
+    struct qemu_plugin_insn* insn = qemu_plugin_tb_get_insn(tb, i);
+    /* Counted before it runs, so the marker's own first instruction belongs to the next frame. */
+    qemu_plugin_register_vcpu_insn_exec_inline(insn, QEMU_PLUGIN_INLINE_ADD_U64, &g_count, 1);
+    if (g_mark != 0 && qemu_plugin_insn_vaddr(insn) == g_mark) {
+      qemu_plugin_register_vcpu_insn_exec_cb(insn, on_mark, QEMU_PLUGIN_CB_NO_REGS, NULL);
+    }
+  }
+}
+
+static void on_plugin_exit(qemu_plugin_id_t id, void* userdata) {
+  (void)id;
+  (void)userdata;
+  char line[256];
+  const uint64_t frames = g_marks > 0 ? g_marks - 1 : 0;
+  if (frames > 0) {
+    snprintf(line, sizeof line,
+             "insn_count: frames %" PRIu64 " total %" PRIu64 " min %" PRIu64 " mean %" PRIu64 " max %" PRIu64 "\n",
+             frames, g_count, g_min, g_sum / frames, g_max);
+  } else {
+    snprintf(line, sizeof line, "insn_count: frames 0 total %" PRIu64 "\n", g_count);
+  }
+  qemu_plugin_outs(line);
+}
+
+__attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_t* info, int argc,
+                                                               char** argv) {
+  (void)info;
+  for (int i = 0; i < argc; ++i) {
+    if (strncmp(argv[i], "mark=", 5) == 0) {
+      g_mark = strtoull(argv[i] + 5, NULL, 0) & ~(uint64_t)1; /* Thumb symbols have bit 0 set */
+    } else {
+      fprintf(stderr, "insn_count: unknown argument '%s' (use mark=ADDRESS)\n", argv[i]);
+      return -1;
+    }
+  }
+  qemu_plugin_register_vcpu_tb_trans_cb(id, on_translate);
+  qemu_plugin_register_atexit_cb(id, on_plugin_exit, NULL);
+  return 0;
+}
