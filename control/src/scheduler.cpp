@@ -69,6 +69,7 @@ void Scheduler::from_route(float s, float c, float& x, float& y) const {
 
 void Scheduler::transition(Task to, Cause cause, float time_s) {
   events_.push(TransitionEvent{time_s, task_, to, cause, s_est_, c_est_});
+  if (to == Task::cruise && task_ != Task::slowdown) holdoff_until_ = time_s + p_.command_holdoff_s;
   task_ = to;
   state_time_ = 0.0f;
   settled_time_ = 0.0f;
@@ -103,7 +104,7 @@ void Scheduler::abort(float time_s) {
 void Scheduler::command(lgmd::Command command, float time_s, const PositionEstimate& est) {
   to_route(est.x, est.y, s_est_, c_est_);
   if (command == lgmd::Command::cruise) return;
-  if (task_ == Task::avoid) {
+  if (task_ == Task::avoid || (task_ == Task::cruise && time_s < holdoff_until_)) {
     ++ignored_;  // the paper: repeated LGMD commands are ignored until the avoid is done
     return;
   }
@@ -137,7 +138,10 @@ PositionSetpoint Scheduler::update(const PositionEstimate& est, float time_s, fl
       break;
     case Task::cruise:
     case Task::slowdown: {
-      speed_ = task_ == Task::cruise ? p_.cruise_speed_m_s : p_.slowdown_speed_m_s;
+      // The setpoint's speed ramps towards the task's speed: a gentle pitch keeps the camera steady.
+      const float target = task_ == Task::cruise ? p_.cruise_speed_m_s : p_.slowdown_speed_m_s;
+      const float step = p_.cruise_accel_m_s2 * dt;
+      speed_ = speed_ < target ? std::fmin(target, speed_ + step) : std::fmax(target, speed_ - step);
       // The setpoint moves along the leg at a uniform speed, never far ahead of the vehicle.
       s_sp_ = s_sp_ + speed_ * dt;
       if (s_sp_ > s_est_ + p_.carrot_lead_m) s_sp_ = s_est_ + p_.carrot_lead_m;
@@ -164,6 +168,7 @@ PositionSetpoint Scheduler::update(const PositionEstimate& est, float time_s, fl
       break;
     }
     case Task::avoid:
+      speed_ = 0.0f;  // stopped going ahead; cruise restarts from rest
       if (std::fabs(c_est_ - c_sp_) < p_.avoid_tolerance_m) {
         s_sp_ = s_est_;
         transition(Task::cruise, Cause::avoid_done, time_s);
@@ -173,6 +178,7 @@ PositionSetpoint Scheduler::update(const PositionEstimate& est, float time_s, fl
       }
       break;
     case Task::hover:
+      speed_ = 0.0f;
       if (state_time_ >= p_.turn_hover_s) {
         // The way back: the destination becomes the origin; the same physical line is flown back.
         float x = 0.0f, y = 0.0f;

@@ -39,6 +39,11 @@ struct Harness {
     while (scheduler.task() != task && t < end) step();
     ASSERT_EQ(scheduler.task(), task) << "still " << task_name(scheduler.task());
   }
+  // Cruise until the setpoint's speed has ramped up and the command hold-off is over.
+  void settle_in_cruise() {
+    run_until(Task::cruise);
+    for (int k = 0; k < 150; ++k) step();
+  }
   const TransitionEvent& last() const { return scheduler.events().at(scheduler.events().size() - 1); }
   void command(lgmd::Command c) { scheduler.command(c, t, est); }
 };
@@ -67,7 +72,7 @@ TEST(Scheduler, TakeoffEndsAfterSettlingAtTheCruiseHeight) {
 
 TEST(Scheduler, CruiseMovesTheSetpointAtTheCruiseSpeed) {
   Harness h;
-  h.run_until(Task::cruise);
+  h.settle_in_cruise();
   const float x0 = h.est.x;
   for (int k = 0; k < 50; ++k) h.step();  // 1 s
   EXPECT_NEAR(h.est.x - x0, 1.0f, 1e-3f);
@@ -84,7 +89,7 @@ TEST(Scheduler, CruiseSetpointDoesNotRunAwayFromAStuckVehicle) {
 
 TEST(Scheduler, AvoidStopsGoingAheadShiftsSidewaysAndIgnoresRepeats) {
   Harness h;
-  h.run_until(Task::cruise);
+  h.settle_in_cruise();
   for (int k = 0; k < 50; ++k) h.step();
   const float x_at = h.est.x;
   h.command(lgmd::Command::avoid);
@@ -107,7 +112,7 @@ TEST(Scheduler, AvoidStopsGoingAheadShiftsSidewaysAndIgnoresRepeats) {
 
 TEST(Scheduler, AvoidEndsWhenTheShiftIsDone) {
   Harness h;
-  h.run_until(Task::cruise);
+  h.settle_in_cruise();
   h.command(lgmd::Command::avoid);
   h.step(false);
   EXPECT_EQ(h.scheduler.task(), Task::avoid);
@@ -124,7 +129,7 @@ TEST(Scheduler, AvoidTimesOut) {
   ControlParams p;
   p.avoid_timeout_s = 1.0f;
   Harness h(p);
-  h.run_until(Task::cruise);
+  h.settle_in_cruise();
   h.command(lgmd::Command::avoid);
   for (int k = 0; k < 49; ++k) h.step(false);
   EXPECT_EQ(h.scheduler.task(), Task::avoid);
@@ -136,7 +141,7 @@ TEST(Scheduler, AvoidSideMinusOneShiftsRight) {
   ControlParams p;
   p.avoid_side = -1.0f;
   Harness h(p);
-  h.run_until(Task::cruise);
+  h.settle_in_cruise();
   h.command(lgmd::Command::avoid);
   h.step(false);
   EXPECT_FLOAT_EQ(h.sp.y, -1.0f);
@@ -144,16 +149,17 @@ TEST(Scheduler, AvoidSideMinusOneShiftsRight) {
 
 TEST(Scheduler, SlowdownOnFfiThenBackToCruise) {
   Harness h;
-  h.run_until(Task::cruise);
+  h.settle_in_cruise();
   h.command(lgmd::Command::slowdown);
   expect_last(h, Task::cruise, Task::slowdown, Cause::lgmd_slowdown);
   EXPECT_EQ(h.scheduler.slowdown_count(), 1u);
   h.step();
-  EXPECT_FLOAT_EQ(h.sp.vx, 0.2f);  // slowdown_speed_m_s
+  EXPECT_LT(h.sp.vx, 1.0f);  // ramping down at cruise_accel_m_s2
+  for (int k = 0; k < 69; ++k) h.step();
+  EXPECT_FLOAT_EQ(h.sp.vx, 0.2f);  // slowdown_speed_m_s, reached after 0.8 / 0.6 = 1.33 s
   // A repeated slowdown restarts the timer instead of logging a new transition.
-  for (int k = 0; k < 40; ++k) h.step();
   h.command(lgmd::Command::slowdown);
-  for (int k = 0; k < 40; ++k) h.step();
+  for (int k = 0; k < 80; ++k) h.step();  // 3 s after the first command, 1.6 s after the repeat
   EXPECT_EQ(h.scheduler.task(), Task::slowdown);
   h.run_until(Task::cruise, 1.0f);
   expect_last(h, Task::slowdown, Task::cruise, Cause::slowdown_done);
@@ -162,15 +168,35 @@ TEST(Scheduler, SlowdownOnFfiThenBackToCruise) {
 
 TEST(Scheduler, AvoidDuringSlowdownIsObeyed) {
   Harness h;
-  h.run_until(Task::cruise);
+  h.settle_in_cruise();
   h.command(lgmd::Command::slowdown);
   h.command(lgmd::Command::avoid);
   expect_last(h, Task::slowdown, Task::avoid, Cause::lgmd_avoid);
 }
 
-TEST(Scheduler, CruiseCommandsChangeNothing) {
+TEST(Scheduler, CruiseRampsUpAtTheConfiguredAcceleration) {
   Harness h;
   h.run_until(Task::cruise);
+  h.step();
+  EXPECT_NEAR(h.sp.vx, 0.6f * kDt, 1e-5f);
+  for (int k = 0; k < 49; ++k) h.step();
+  EXPECT_NEAR(h.sp.vx, 0.6f, 1e-4f);  // 1 s at 0.6 m/s^2
+}
+
+TEST(Scheduler, CommandsRightAfterEnteringCruiseAreHeldOff) {
+  Harness h;
+  h.run_until(Task::cruise);
+  h.command(lgmd::Command::avoid);
+  EXPECT_EQ(h.scheduler.task(), Task::cruise);
+  EXPECT_EQ(h.scheduler.ignored_commands(), 1u);
+  for (int k = 0; k < 26; ++k) h.step();  // past command_holdoff_s = 0.5 s
+  h.command(lgmd::Command::avoid);
+  EXPECT_EQ(h.scheduler.task(), Task::avoid);
+}
+
+TEST(Scheduler, CruiseCommandsChangeNothing) {
+  Harness h;
+  h.settle_in_cruise();
   const std::uint32_t n = h.scheduler.events().total();
   h.command(lgmd::Command::cruise);
   EXPECT_EQ(h.scheduler.events().total(), n);
@@ -198,7 +224,7 @@ TEST(Scheduler, FullRoundTripHoversTurnsFliesBackAndLands) {
 
 TEST(Scheduler, ReturnLegKeepsTheShiftedLine) {
   Harness h;
-  h.run_until(Task::cruise);
+  h.settle_in_cruise();
   h.command(lgmd::Command::avoid);
   h.run_until(Task::cruise);
   h.run_until(Task::hover);
@@ -217,7 +243,7 @@ TEST(Scheduler, OneWayLandsAtTheDestination) {
 
 TEST(Scheduler, AbortEndsTheFlight) {
   Harness h;
-  h.run_until(Task::cruise);
+  h.settle_in_cruise();
   h.scheduler.abort(h.t);
   expect_last(h, Task::cruise, Task::done, Cause::abort);
   h.step(false);

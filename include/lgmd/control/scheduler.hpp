@@ -95,7 +95,7 @@ class Scheduler {
   [[nodiscard]] int leg() const { return leg_; }
   [[nodiscard]] std::uint32_t avoid_count() const { return avoid_count_; }
   [[nodiscard]] std::uint32_t slowdown_count() const { return slowdown_count_; }
-  /// LGMD avoid/slowdown commands ignored because an avoid was in progress.
+  /// LGMD avoid/slowdown commands ignored: an avoid was in progress, or the hold-off after entering cruise.
   [[nodiscard]] std::uint32_t ignored_commands() const { return ignored_; }
   [[nodiscard]] bool reached_destination() const { return reached_destination_; }
   [[nodiscard]] EventLog& events() { return events_; }
@@ -119,6 +119,7 @@ class Scheduler {
   float state_time_ = 0.0f;  ///< seconds in the current task
   float settled_time_ = 0.0f;
   float yaw_sp_ = 0.0f;
+  float holdoff_until_ = 0.0f;  ///< LGMD commands before this time are ignored
   float s_est_ = 0.0f, c_est_ = 0.0f;
   std::uint32_t avoid_count_ = 0, slowdown_count_ = 0, ignored_ = 0;
   bool reached_destination_ = false;

@@ -1,0 +1,239 @@
+#include "lgmd/sim/flight.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "lgmd/core/detector.hpp"
+#include "lgmd/sim/camera.hpp"
+#include "lgmd/sim/command_link.hpp"
+#include "lgmd/sim/rng.hpp"
+#include "lgmd/sim/sensors.hpp"
+
+namespace lgmd::sim {
+
+namespace {
+
+constexpr double kFalseAvoidRange = 3.0;  // m: an avoid with no obstacle ahead within this is false
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// Least distance from the vehicle's collision sphere to any obstacle, and whether one is ahead within range.
+struct ObstacleTruth {
+  double clearance = -1.0;  ///< meaningless when the scene has no obstacle
+  bool ahead_in_range = false;
+  double closing_speed = 0.0;  ///< m/s towards the nearest obstacle
+};
+
+ObstacleTruth obstacle_truth(const Scene& scene, const QuadState& s, double radius) {
+  ObstacleTruth t;
+  const Euler e = to_euler(s.attitude);
+  const Vec3 heading{std::cos(e.yaw), std::sin(e.yaw), 0.0};
+  double best = 1e300;
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    const Box& b = scene.obstacles[i];
+    const double d = box_distance(b, s.position) - radius;
+    const Vec3 centre{0.5 * (b.min.x + b.max.x), 0.5 * (b.min.y + b.max.y), s.position.z};
+    const Vec3 to = centre - s.position;
+    const double len = norm(to);
+    if (d < kFalseAvoidRange && dot(to, heading) > 0.0) t.ahead_in_range = true;
+    if (d < best) {
+      best = d;
+      t.closing_speed = len > 0.0 ? dot(s.velocity, (1.0 / len) * to) : 0.0;
+    }
+  }
+  if (!scene.obstacles.empty()) t.clearance = best;
+  return t;
+}
+
+}  // namespace
+
+FlightResult fly(const Scenario& sc, const FlightOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  FlightResult result;
+  FlightSummary& sum = result.summary;
+
+  Rng rng(sc.seed);
+  Rng camera_rng(sc.seed ^ 0x9E3779B97F4A7C15ull);  // own stream: camera settings do not shift sensor noise
+  Quadcopter quad(sc.quad);
+  quad.state().position = Vec3{sc.start_x, sc.start_y, 0.0};
+  quad.state().attitude = from_euler(Euler{0.0, 0.0, sc.start_yaw});
+  const Imu imu(sc.imu, rng);
+  const FlowSensor flow(sc.flow, rng);
+  const Sonar sonar(sc.sonar);
+  Camera camera(sc.camera);
+
+  control::FlightController fc;
+  const Expected<bool> configured = fc.configure(sc.control);
+  if (!configured) throw ScenarioError(std::string("control: ") + configured.error().subject + ": " +
+                                       configured.error().problem);
+  const control::Route route{static_cast<float>(sc.start_x), static_cast<float>(sc.start_y),
+                             static_cast<float>(sc.dest_x), static_cast<float>(sc.dest_y)};
+  fc.start(route, static_cast<float>(sc.start_yaw), 0.0f);
+
+  const lgmd::Size size{sc.camera.width, sc.camera.height};
+  std::vector<float> workspace(lgmd::Detector::workspace_floats(size));
+  Expected<lgmd::Detector> created = lgmd::Detector::create(size, sc.detector, workspace);
+  if (!created) throw ScenarioError(std::string("detector: ") + created.error().subject + ": " + created.error().problem);
+  lgmd::Detector& detector = created.value();
+  std::unique_ptr<CommandChannel> channel = make_command_channel(sc.link_latency_s);
+  sum.link_kind = channel->kind();
+
+  const double dt = 1.0 / sc.physics_hz;
+  const long ctrl_every = std::lround(sc.physics_hz / sc.control.rate_loop_hz);
+  const double frame_period = 1.0 / sc.camera.fps;
+  const int blur = std::max(1, sc.camera.blur_samples);
+  std::vector<Pose> subframes;
+  subframes.reserve(static_cast<std::size_t>(blur));
+  std::vector<std::uint8_t> image;
+  std::uint32_t frame_index = 0;
+  auto subframe_time = [&](std::uint32_t frame, int i) {
+    const double end = (frame + 1) * frame_period;
+    return blur == 1 ? end : end - sc.camera.exposure_s + i * sc.camera.exposure_s / (blur - 1);
+  };
+
+  double next_flow = 0.0, next_sonar = 0.0, next_sample = 0.0;
+  control::SensorInput in;
+  control::MotorCommands motors{};
+  std::uint32_t events_seen = 0;
+  bool detected = false;
+  bool in_collision_run = false;
+  double min_clearance = 1e300;
+  const long max_steps = std::lround(sc.duration_s * sc.physics_hz);
+  long step = 0;
+  double t = 0.0;
+
+  auto record_transitions = [&](const QuadState& s) {
+    const control::EventLog& log = fc.scheduler().events();
+    for (; events_seen < log.total(); ++events_seen) {
+      const std::uint32_t oldest = log.total() > static_cast<std::uint32_t>(log.size())
+                                       ? log.total() - static_cast<std::uint32_t>(log.size())
+                                       : 0u;
+      if (events_seen < oldest) continue;
+      const control::TransitionEvent& e = log.at(static_cast<int>(events_seen - oldest));
+      const ObstacleTruth truth = obstacle_truth(sc.scene, s, sc.quad.radius);
+      std::string json = "\"from\":\"" + std::string(control::task_name(e.from)) + "\",\"to\":\"" +
+                         control::task_name(e.to) + "\",\"cause\":\"" + control::cause_name(e.cause) +
+                         "\",\"x\":" + num(s.position.x) + ",\"y\":" + num(s.position.y) +
+                         ",\"z\":" + num(s.position.z) + ",\"clearance_m\":" + num(truth.clearance);
+      if (e.cause == control::Cause::lgmd_avoid && !truth.ahead_in_range) {
+        ++sum.false_avoid_count;
+        json += ",\"false_avoid\":true";
+      }
+      result.events.push_back(FlightEvent{t, "transition", json});
+    }
+  };
+
+  for (; step < max_steps; ++step) {
+    const QuadState& s = quad.state();
+    if (step % ctrl_every == 0) {
+      Vec3 gyro, accel;
+      imu.sample(quad, rng, gyro, accel);
+      in.gyro = control::Vec3f{static_cast<float>(gyro.x), static_cast<float>(gyro.y), static_cast<float>(gyro.z)};
+      in.accel =
+          control::Vec3f{static_cast<float>(accel.x), static_cast<float>(accel.y), static_cast<float>(accel.z)};
+      in.new_flow = false;
+      if (t >= next_flow) {
+        double fx = 0.0, fy = 0.0;
+        in.new_flow = flow.sample(s, rng, fx, fy);
+        in.flow_x = static_cast<float>(fx);
+        in.flow_y = static_cast<float>(fy);
+        next_flow += flow.period();
+      }
+      in.new_sonar = false;
+      if (t >= next_sonar) {
+        in.sonar_m = static_cast<float>(sonar.sample(s, rng));
+        in.new_sonar = true;
+        next_sonar += sonar.period();
+      }
+      lgmd::Record arrived;
+      in.new_command = channel->receive(t, arrived);
+      in.command = arrived.command;
+      const control::ControlOutput out = fc.tick(in);
+      motors = out.mixer.motors;
+      // More results may have arrived in the same tick (a latency shorter than a tick): feed them too.
+      while (channel->receive(t, arrived)) fc.scheduler().command(arrived.command, fc.time_s(), fc.position());
+      record_transitions(s);
+    }
+    quad.step(MotorInput{motors[0], motors[1], motors[2], motors[3]}, dt);
+    t = static_cast<double>(step + 1) * dt;
+    const QuadState& n = quad.state();
+
+    // Collisions end the flight.
+    const ObstacleTruth truth = obstacle_truth(sc.scene, n, sc.quad.radius);
+    const bool has_obstacle = !sc.scene.obstacles.empty();
+    if (has_obstacle) min_clearance = std::min(min_clearance, truth.clearance);
+    const bool hit_obstacle = has_obstacle && truth.clearance <= 0.0;
+    const double wall = sc.scene.wall_distance(n.position) - sc.quad.radius;
+    if (hit_obstacle || wall <= 0.0) {
+      sum.collided = true;
+      const bool ceiling = sc.scene.room.max.z - n.position.z - sc.quad.radius <= 0.0;
+      sum.collision_with = hit_obstacle ? "obstacle" : (ceiling ? "ceiling" : "wall");
+      result.events.push_back(FlightEvent{t, "collision", "\"with\":\"" + sum.collision_with + "\",\"x\":" +
+                                                              num(n.position.x) + ",\"y\":" + num(n.position.y) +
+                                                              ",\"z\":" + num(n.position.z) + ",\"speed_m_s\":" +
+                                                              num(norm(n.velocity))});
+      fc.scheduler().abort(fc.time_s());
+      record_transitions(n);
+      break;
+    }
+
+    // Camera: collect the sub-frame poses of the exposure, then render and run the detector.
+    while (static_cast<int>(subframes.size()) < blur && t + 1e-12 >= subframe_time(frame_index, static_cast<int>(subframes.size()))) {
+      subframes.push_back(Pose{n.position, n.attitude});
+    }
+    if (static_cast<int>(subframes.size()) == blur) {
+      camera.render(sc.scene, subframes.data(), blur, camera_rng, image);
+      subframes.clear();
+      const Expected<lgmd::Record> rec = detector.step(lgmd::FrameView::gray(image.data(), size));
+      if (rec) {
+        FrameResult fr{t, rec.value(), truth.clearance};
+        result.frames.push_back(fr);
+        channel->send(t + sc.detector_latency_s, fr.record);
+        if (fr.record.collision && !in_collision_run) {
+          result.events.push_back(FlightEvent{t, "detection",
+                                              "\"frame\":" + std::to_string(fr.record.frame) + ",\"clearance_m\":" +
+                                                  num(truth.clearance) + ",\"x\":" + num(n.position.x) +
+                                                  ",\"y\":" + num(n.position.y) + ",\"command\":\"" +
+                                                  std::string(lgmd::command_name(fr.record.command)) + "\""});
+        }
+        in_collision_run = fr.record.collision;
+        if (!detected && fr.record.command == lgmd::Command::avoid) {
+          detected = true;
+          sum.first_detection_distance_m = truth.clearance;
+          sum.first_detection_ttc_s =
+              !sc.scene.obstacles.empty() && truth.closing_speed > 0.05 ? truth.clearance / truth.closing_speed : -1.0;
+        }
+      }
+      if (options.keep_video) result.video.push_back(image);
+      ++frame_index;
+    }
+
+    if (t + 1e-12 >= next_sample) {
+      const control::PositionEstimate& est = fc.position();
+      result.trajectory.push_back(TrajectorySample{t, n.position, n.velocity, to_euler(n.attitude),
+                                                   fc.scheduler().task(), est.x, est.y, est.height, quad.voltage()});
+      next_sample += 1.0 / sc.trajectory_hz;
+    }
+    if (fc.scheduler().task() == control::Task::done && n.on_ground) break;
+  }
+
+  sum.reached_goal = fc.scheduler().reached_destination() && !sum.collided;
+  sum.min_clearance_m = sc.scene.obstacles.empty() ? -1.0 : min_clearance;
+  sum.avoid_count = fc.scheduler().avoid_count();
+  sum.slowdown_count = fc.scheduler().slowdown_count();
+  sum.sim_seconds = t;
+  sum.frames = frame_index;
+  sum.link_errors = channel->errors();
+  result.events.push_back(FlightEvent{t, "end", "\"task\":\"" + std::string(control::task_name(fc.scheduler().task())) +
+                                                    "\",\"reached_goal\":" + (sum.reached_goal ? "true" : "false")});
+  sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace lgmd::sim
