@@ -113,12 +113,27 @@ int ring_slot(int row) {
   return (row + 2 * kRingRows) % kRingRows;
 }
 
+// Calls f(x, 9 * Ce_f(x, row)) for every cell of a row: the 3 x 3 box sum of S with zero padding,
+// with running column sums so each S is loaded once. `up`/`down` are the zero row at the edges.
+template <typename F>
+inline void for_each_ce9(const std::int32_t* up, const std::int32_t* mid, const std::int32_t* down, int w, F&& f) {
+  std::int32_t left = 0;
+  std::int32_t centre = up[0] + mid[0] + down[0];
+  for (int x = 0; x + 1 < w; ++x) {
+    const std::int32_t right = up[x + 1] + mid[x + 1] + down[x + 1];
+    f(x, left + centre + right);
+    left = centre;
+    centre = right;
+  }
+  f(w - 1, left + centre);
+}
+
 }  // namespace
 
 std::size_t IntegerDetector::workspace_words(Size size) {
   const std::size_t n = cells_of(size);
   const std::size_t row = static_cast<std::size_t>(size.width) + 4;
-  return n + 2 * ((n + 3) / 4) + (kRingRows + 2) * row + (static_cast<std::size_t>(size.width) + 2);
+  return n + 2 * ((n + 3) / 4) + (kRingRows + 2) * row + static_cast<std::size_t>(size.width);
 }
 
 Expected<bool> IntegerDetector::derive(const Params& params) {
@@ -180,7 +195,7 @@ Expected<IntegerDetector> IntegerDetector::create(Size size, const Params& param
   at += row;
   d.v2_ = at;
   at += row;
-  d.colsum_ = at;
+  d.zero_row_ = at;
   d.words_ = workspace_words(size);
   d.reset();
   return d;
@@ -282,21 +297,6 @@ void IntegerDetector::s_row(const FrameView& frame, int row) {
   }
 }
 
-// 9 * Ce_f for row `row` (3 x 3 box sum of S with zero padding), into ce9[0 .. W-1].
-void IntegerDetector::ce_row(int row, std::int32_t* ce9) const {
-  const int w = size_.width;
-  const std::int32_t* mid = s_ + static_cast<std::ptrdiff_t>(row) * w;
-  const std::int32_t* up = row > 0 ? mid - w : nullptr;
-  const std::int32_t* down = row + 1 < size_.height ? mid + w : nullptr;
-  std::int32_t* col = colsum_ + 1;
-  for (int x = 0; x < w; ++x) {
-    col[x] = mid[x] + (up != nullptr ? up[x] : 0) + (down != nullptr ? down[x] : 0);
-  }
-  for (int x = 0; x < w; ++x) {
-    ce9[x] = col[x - 1] + col[x] + col[x + 1];
-  }
-}
-
 Expected<Record> IntegerDetector::step(const FrameView& frame) {
   if (frame.data == nullptr) {
     return Error{"frame", "has no pixel data"};
@@ -327,16 +327,12 @@ Expected<Record> IntegerDetector::step(const FrameView& frame) {
     load_p_row(frame, y + 2);
     s_row(frame, y);
   }
-  // The ce9 row reuses the inside of the ring's first slot (its zero padding must stay zero):
-  // the ring is not read again in this frame and is rewritten before it is read in the next.
-  std::int32_t* ce9 = p_ring_ + 2;
   std::int32_t max_ce9 = 0;
   for (int y = 0; y < h; ++y) {
-    ce_row(y, ce9);
-    for (int x = 0; x < w; ++x) {
-      const std::int32_t a = ce9[x] < 0 ? -ce9[x] : ce9[x];
+    for_each_ce9(s_row_or_zero(y - 1), s_row_or_zero(y), s_row_or_zero(y + 1), w, [&](int, std::int32_t ce9) {
+      const std::int32_t a = ce9 < 0 ? -ce9 : ce9;
       max_ce9 = a > max_ce9 ? a : max_ce9;
-    }
+    });
   }
 
   // omega = 0.01 + max|Ce| / C_w, Ce = Ce9 / (9 * 2^q). G >= T_de  <=>  S_q * Ce9_q >= T_de * omega * 9 * 4^q.
@@ -348,14 +344,11 @@ Expected<Record> IntegerDetector::step(const FrameView& frame) {
   // Pass 2: K = sum of G over cells with G >= T_de (so |G~| = G, T_de >= 0).
   std::int64_t product_sum = 0;
   for (int y = 0; y < h; ++y) {
-    ce_row(y, ce9);
-    const std::int32_t* s = s_ + static_cast<std::ptrdiff_t>(y) * w;
-    for (int x = 0; x < w; ++x) {
-      const std::int64_t g = static_cast<std::int64_t>(s[x]) * ce9[x];
-      if (g >= min_product) {
-        product_sum += g;
-      }
-    }
+    const std::int32_t* s = s_row_or_zero(y);
+    for_each_ce9(s_row_or_zero(y - 1), s, s_row_or_zero(y + 1), w, [&](int x, std::int32_t ce9) {
+      const std::int64_t g = static_cast<std::int64_t>(s[x]) * ce9;
+      product_sum += g >= min_product ? g : 0;
+    });
   }
   std::swap(luma_prev_, luma_prev2_);  // L_{f-2}'s storage now holds L_f
 

@@ -4,6 +4,8 @@
 // board_host.cpp: the QEMU board's behaviour on a host (stdio), to compare against.
 #pragma once
 
+#include <cstdint>
+
 #include "lgmd/core/error.hpp"
 #include "lgmd/core/frame_view.hpp"
 #include "lgmd/core/record.hpp"
@@ -31,6 +33,9 @@ void board_publish(const Record& record);
 
 /// Called from every unexpected exception vector (startup.c).
 extern "C" void board_fault();
+
+/// Deepest stack use since reset in bytes (startup.c paints the stack).
+extern "C" std::uint32_t stack_bytes_used();
 
 /// Called after every frame; the instruction-counting plugin marks frame boundaries here.
 extern "C" void lgmd_frame_done();

@@ -28,15 +28,31 @@ bool write_stdout(const char* text, std::size_t len) {
 Y4mStream g_stream(read_input, nullptr);
 CsvOutput g_csv(write_stdout);
 
-// The first argument after the kernel's name, with surrounding spaces removed; "" if none.
+bool g_stats = false;  // "--stats" after the clip: report the stack high-water mark on stderr
+
+// The first argument after the kernel's name ("" if none), NUL-terminated; sets g_stats.
 const char* clip_argument(char* line) {
   char* at = line;
   while (*at == ' ') ++at;
   while (*at != ' ' && *at != '\0') ++at;  // the kernel (ELF) name
   while (*at == ' ') ++at;
-  char* end = at + std::strlen(at);
-  while (end > at && (end[-1] == ' ' || end[-1] == '\n')) *--end = '\0';
+  char* end = at;
+  while (*end != ' ' && *end != '\0' && *end != '\n') ++end;
+  if (*end != '\0') {
+    *end = '\0';
+    g_stats = std::strstr(end + 1, "--stats") != nullptr;
+  }
   return at;
+}
+
+void put_number(int handle, std::uint32_t value) {
+  char text[12];
+  int n = 0;
+  do {
+    text[n++] = static_cast<char>('0' + value % 10);
+    value /= 10;
+  } while (value != 0);
+  while (n > 0) sh_write(handle, &text[--n], 1);
 }
 
 }  // namespace
@@ -81,6 +97,12 @@ void board_publish(const Record& record) {
 
 void board_finish(int status, const char* message) {
   const bool written = g_csv.flush();
+  if (g_stats) {
+    const int err = sh_open_console(1);
+    sh_write(err, "lgmd-firmware: stack bytes used: ", 33);
+    put_number(err, stack_bytes_used());
+    sh_write(err, "\n", 1);
+  }
   if (message != nullptr || !written) {
     const int err = sh_open_console(1);
     const char* text = message != nullptr ? message : "output: cannot write records";

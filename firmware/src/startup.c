@@ -1,7 +1,9 @@
 /* Cortex-M4F start-up for the STM32F407: vector table, .data/.bss set-up, FPU enable, main(). */
 #include <stdint.h>
 
-extern uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _estack;
+extern uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _sstack, _estack;
+
+enum { kStackPaint = 0xA5A5A5A5u };
 extern void (*__init_array_start[])(void);
 extern void (*__init_array_end[])(void);
 
@@ -133,6 +135,15 @@ __attribute__((section(".isr_vector"), used)) const Vector g_vectors[16 + kIrqCo
     Default_Handler,
 };
 
+/* Bytes of the stack ever written since reset (the paint of Reset_Handler is gone there). */
+uint32_t stack_bytes_used(void) {
+  const uint32_t* p = &_sstack;
+  while (p < &_estack && *p == kStackPaint) {
+    ++p;
+  }
+  return (uint32_t)((const char*)&_estack - (const char*)p);
+}
+
 void Default_Handler(void) {
   board_fault();
   for (;;) {
@@ -153,6 +164,12 @@ void Reset_Handler(void) {
   }
   for (void (**init)(void) = __init_array_start; init < __init_array_end; ++init) {
     (*init)();
+  }
+  /* Paint the free stack so stack_bytes_used() can measure the deepest use (the high-water mark). */
+  uint32_t* sp;
+  __asm volatile("mov %0, sp" : "=r"(sp));
+  for (uint32_t* p = &_sstack; p < sp - 8; ++p) {
+    *p = kStackPaint;
   }
   main(0, 0);
   Default_Handler(); /* main never returns: the board ends the run */

@@ -23,7 +23,7 @@ struct OwnedInteger {
 TEST(IntegerDetector, StateAtThePaperResolutionFitsIn48KB) {
   const std::size_t bytes = IntegerDetector::workspace_words({99, 72}) * sizeof(std::int32_t);
   EXPECT_LE(bytes, 48U * 1024U);
-  EXPECT_EQ(bytes, 46056U);  // 7128 S + 2 * 1782 luma + 7 * 103 rows + 101 column sums, in words * 4
+  EXPECT_EQ(bytes, 46048U);  // (7128 S + 2 * 1782 luma + 7 * 103 ring rows + 99 zeros) * 4
 }
 
 TEST(IntegerDetector, RejectsBadSizesWorkspacesAndParameters) {

@@ -30,7 +30,7 @@ inline constexpr double kIntegerMaxWI = 64.0;
 ///   - L_{f-1} and L_{f-2}, uint8 (2 * ceil(n / 4) words): P_f = L_f - L_{f-1} and
 ///     P_{f-1} = L_{f-1} - L_{f-2} are formed row by row, so no P map is kept;
 ///   - a ring of 5 rows of P_{f-1} and 2 rows of vertical sums for the 5 x 5 inhibition
-///     (7 * (W + 4) words), and one row of 3-row column sums for the 3 x 3 Ce (W + 2 words).
+///     (7 * (W + 4) words), and a zero row of W words (the padding of the 3 x 3 Ce).
 /// At 99 x 72 that is 11,512 words = 46,048 bytes.
 class IntegerDetector {
  public:
@@ -63,7 +63,9 @@ class IntegerDetector {
   Expected<bool> derive(const Params& params);
   void load_p_row(const FrameView& frame, int row);
   void s_row(const FrameView& frame, int row);
-  void ce_row(int row, std::int32_t* ce9) const;
+  [[nodiscard]] const std::int32_t* s_row_or_zero(int row) const {
+    return row < 0 || row >= size_.height ? zero_row_ : s_ + static_cast<std::ptrdiff_t>(row) * size_.width;
+  }
 
   Params params_{};
   Size size_{};
@@ -73,7 +75,7 @@ class IntegerDetector {
   std::int32_t* p_ring_ = nullptr;      // 5 rows of P_{f-1}, each W + 4 with 2 zero cells each side
   std::int32_t* v1_ = nullptr;          // P_{f-1}(y-1) + P_{f-1}(y+1), W + 4
   std::int32_t* v2_ = nullptr;          // P_{f-1}(y-2) + P_{f-1}(y+2), W + 4
-  std::int32_t* colsum_ = nullptr;      // S(y-1) + S(y) + S(y+1), W + 2 with a zero cell each side
+  std::int32_t* zero_row_ = nullptr;    // W zeros: S above the first and below the last row
   std::size_t words_ = 0;
   std::uint64_t p_prev_abs_sum_ = 0;  // sum |P_{f-1}| of the step in progress
   std::int32_t w_i_q16_ = 0;          // W_I in Q16
