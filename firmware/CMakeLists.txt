@@ -45,6 +45,7 @@ else()
   find_program(LGMD_ARM_GCC arm-none-eabi-gcc)
   find_program(LGMD_QEMU_ARM qemu-system-arm)
   if(LGMD_TESTS AND LGMD_ARM_GCC AND LGMD_QEMU_ARM)
+    enable_testing()  # this folder is added before the top level enables testing
     add_test(NAME firmware_qemu_matches_host
              COMMAND ${PROJECT_SOURCE_DIR}/script/firmware-test --host-tool $<TARGET_FILE:lgmd-firmware-host>)
     set_tests_properties(firmware_qemu_matches_host PROPERTIES TIMEOUT 900 RUN_SERIAL ON)
