@@ -70,8 +70,8 @@ constexpr ControlParamInfo kTable[] = {
      &P::carrot_lead_m},
     {"cruise_accel_m_s2", "cruise: acceleration of the setpoint's speed (keeps pitch, and image motion, small), m/s^2",
      0.05f, 20.0f, &P::cruise_accel_m_s2},
-    {"command_holdoff_s", "LGMD commands are ignored this long after entering cruise (takeoff, avoid, turn), s",
-     0.0f, 60.0f, &P::command_holdoff_s},
+    {"command_holdoff_s", "LGMD commands are ignored this long after entering cruise (takeoff, avoid, turn), s", 0.0f,
+     60.0f, &P::command_holdoff_s},
 };
 
 bool integral_ratio(float a, float b) {

@@ -65,7 +65,9 @@ inline void face_uv(int axis, Vec3 p, double& u, double& v) {
   }
 }
 
-inline double comp(Vec3 v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
+inline double comp(Vec3 v, int axis) {
+  return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
+}
 
 }  // namespace
 
@@ -181,8 +183,8 @@ void Camera::render(const Scene& scene, const Pose* poses, int count, Rng& rng, 
     float v = accum_[k] * scale;
     if (sigma > 0.0f) {
       const std::uint64_t r = rng.next();
-      const float s = static_cast<float>((r & 0xFFFF) + ((r >> 16) & 0xFFFF) + ((r >> 32) & 0xFFFF) + (r >> 48)) -
-                      2.0f * 65535.0f;
+      const float s =
+          static_cast<float>((r & 0xFFFF) + ((r >> 16) & 0xFFFF) + ((r >> 32) & 0xFFFF) + (r >> 48)) - 2.0f * 65535.0f;
       v += sigma * unit * s;
     }
     out[k] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));

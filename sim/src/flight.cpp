@@ -70,8 +70,8 @@ FlightResult fly(const Scenario& sc, const FlightOptions& options) {
 
   control::FlightController fc;
   const Expected<bool> configured = fc.configure(sc.control);
-  if (!configured) throw ScenarioError(std::string("control: ") + configured.error().subject + ": " +
-                                       configured.error().problem);
+  if (!configured)
+    throw ScenarioError(std::string("control: ") + configured.error().subject + ": " + configured.error().problem);
   const control::Route route{static_cast<float>(sc.start_x), static_cast<float>(sc.start_y),
                              static_cast<float>(sc.dest_x), static_cast<float>(sc.dest_y)};
   fc.start(route, static_cast<float>(sc.start_yaw), 0.0f);
@@ -79,7 +79,8 @@ FlightResult fly(const Scenario& sc, const FlightOptions& options) {
   const lgmd::Size size{sc.camera.width, sc.camera.height};
   std::vector<float> workspace(lgmd::Detector::workspace_floats(size));
   Expected<lgmd::Detector> created = lgmd::Detector::create(size, sc.detector, workspace);
-  if (!created) throw ScenarioError(std::string("detector: ") + created.error().subject + ": " + created.error().problem);
+  if (!created)
+    throw ScenarioError(std::string("detector: ") + created.error().subject + ": " + created.error().problem);
   lgmd::Detector& detector = created.value();
   std::unique_ptr<CommandChannel> channel = make_command_channel(sc.link_latency_s);
   sum.link_kind = channel->kind();
@@ -101,7 +102,6 @@ FlightResult fly(const Scenario& sc, const FlightOptions& options) {
   control::SensorInput in;
   control::MotorCommands motors{};
   std::uint32_t events_seen = 0;
-  bool detected = false;
   bool in_collision_run = false;
   double min_clearance = 1e300;
   const long max_steps = std::lround(sc.duration_s * sc.physics_hz);
@@ -121,9 +121,16 @@ FlightResult fly(const Scenario& sc, const FlightOptions& options) {
                          control::task_name(e.to) + "\",\"cause\":\"" + control::cause_name(e.cause) +
                          "\",\"x\":" + num(s.position.x) + ",\"y\":" + num(s.position.y) +
                          ",\"z\":" + num(s.position.z) + ",\"clearance_m\":" + num(truth.clearance);
-      if (e.cause == control::Cause::lgmd_avoid && !truth.ahead_in_range) {
-        ++sum.false_avoid_count;
-        json += ",\"false_avoid\":true";
+      if (e.cause == control::Cause::lgmd_avoid) {
+        if (!truth.ahead_in_range) {
+          ++sum.false_avoid_count;
+          json += ",\"false_avoid\":true";
+        }
+        // The first detection the vehicle acted on (avoid commands during takeoff are not acted on).
+        if (sum.first_detection_distance_m < 0.0 && !sc.scene.obstacles.empty()) {
+          sum.first_detection_distance_m = truth.clearance;
+          sum.first_detection_ttc_s = truth.closing_speed > 0.05 ? truth.clearance / truth.closing_speed : -1.0;
+        }
       }
       result.events.push_back(FlightEvent{t, "transition", json});
     }
@@ -135,8 +142,7 @@ FlightResult fly(const Scenario& sc, const FlightOptions& options) {
       Vec3 gyro, accel;
       imu.sample(quad, rng, gyro, accel);
       in.gyro = control::Vec3f{static_cast<float>(gyro.x), static_cast<float>(gyro.y), static_cast<float>(gyro.z)};
-      in.accel =
-          control::Vec3f{static_cast<float>(accel.x), static_cast<float>(accel.y), static_cast<float>(accel.z)};
+      in.accel = control::Vec3f{static_cast<float>(accel.x), static_cast<float>(accel.y), static_cast<float>(accel.z)};
       in.new_flow = false;
       if (t >= next_flow) {
         double fx = 0.0, fy = 0.0;
@@ -174,17 +180,18 @@ FlightResult fly(const Scenario& sc, const FlightOptions& options) {
       sum.collided = true;
       const bool ceiling = sc.scene.room.max.z - n.position.z - sc.quad.radius <= 0.0;
       sum.collision_with = hit_obstacle ? "obstacle" : (ceiling ? "ceiling" : "wall");
-      result.events.push_back(FlightEvent{t, "collision", "\"with\":\"" + sum.collision_with + "\",\"x\":" +
-                                                              num(n.position.x) + ",\"y\":" + num(n.position.y) +
-                                                              ",\"z\":" + num(n.position.z) + ",\"speed_m_s\":" +
-                                                              num(norm(n.velocity))});
+      result.events.push_back(FlightEvent{t, "collision",
+                                          "\"with\":\"" + sum.collision_with + "\",\"x\":" + num(n.position.x) +
+                                              ",\"y\":" + num(n.position.y) + ",\"z\":" + num(n.position.z) +
+                                              ",\"speed_m_s\":" + num(norm(n.velocity))});
       fc.scheduler().abort(fc.time_s());
       record_transitions(n);
       break;
     }
 
     // Camera: collect the sub-frame poses of the exposure, then render and run the detector.
-    while (static_cast<int>(subframes.size()) < blur && t + 1e-12 >= subframe_time(frame_index, static_cast<int>(subframes.size()))) {
+    while (static_cast<int>(subframes.size()) < blur &&
+           t + 1e-12 >= subframe_time(frame_index, static_cast<int>(subframes.size()))) {
       subframes.push_back(Pose{n.position, n.attitude});
     }
     if (static_cast<int>(subframes.size()) == blur) {
@@ -196,19 +203,13 @@ FlightResult fly(const Scenario& sc, const FlightOptions& options) {
         result.frames.push_back(fr);
         channel->send(t + sc.detector_latency_s, fr.record);
         if (fr.record.collision && !in_collision_run) {
-          result.events.push_back(FlightEvent{t, "detection",
-                                              "\"frame\":" + std::to_string(fr.record.frame) + ",\"clearance_m\":" +
-                                                  num(truth.clearance) + ",\"x\":" + num(n.position.x) +
-                                                  ",\"y\":" + num(n.position.y) + ",\"command\":\"" +
-                                                  std::string(lgmd::command_name(fr.record.command)) + "\""});
+          result.events.push_back(
+              FlightEvent{t, "detection",
+                          "\"frame\":" + std::to_string(fr.record.frame) + ",\"clearance_m\":" + num(truth.clearance) +
+                              ",\"x\":" + num(n.position.x) + ",\"y\":" + num(n.position.y) + ",\"command\":\"" +
+                              std::string(lgmd::command_name(fr.record.command)) + "\""});
         }
         in_collision_run = fr.record.collision;
-        if (!detected && fr.record.command == lgmd::Command::avoid) {
-          detected = true;
-          sum.first_detection_distance_m = truth.clearance;
-          sum.first_detection_ttc_s =
-              !sc.scene.obstacles.empty() && truth.closing_speed > 0.05 ? truth.clearance / truth.closing_speed : -1.0;
-        }
       }
       if (options.keep_video) result.video.push_back(image);
       ++frame_index;
@@ -230,8 +231,9 @@ FlightResult fly(const Scenario& sc, const FlightOptions& options) {
   sum.sim_seconds = t;
   sum.frames = frame_index;
   sum.link_errors = channel->errors();
-  result.events.push_back(FlightEvent{t, "end", "\"task\":\"" + std::string(control::task_name(fc.scheduler().task())) +
-                                                    "\",\"reached_goal\":" + (sum.reached_goal ? "true" : "false")});
+  result.events.push_back(FlightEvent{t, "end",
+                                      "\"task\":\"" + std::string(control::task_name(fc.scheduler().task())) +
+                                          "\",\"reached_goal\":" + (sum.reached_goal ? "true" : "false")});
   sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

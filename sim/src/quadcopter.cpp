@@ -16,8 +16,8 @@ QuadState add(const QuadState& s, double h, const auto& d) {
   QuadState r = s;
   r.position = s.position + h * d.dp;
   r.velocity = s.velocity + h * d.dv;
-  r.attitude = Quat{s.attitude.w + h * d.dq.w, s.attitude.x + h * d.dq.x, s.attitude.y + h * d.dq.y,
-                    s.attitude.z + h * d.dq.z};
+  r.attitude =
+      Quat{s.attitude.w + h * d.dq.w, s.attitude.x + h * d.dq.x, s.attitude.y + h * d.dq.y, s.attitude.z + h * d.dq.z};
   r.rates = s.rates + h * d.dw;
   for (int i = 0; i < 4; ++i) r.omega[i] = s.omega[i] + h * d.domega[i];
   return r;

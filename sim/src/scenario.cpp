@@ -1,9 +1,10 @@
 #include "lgmd/sim/scenario.hpp"
 
+#include <toml++/toml.h>
+
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 namespace lgmd::sim {
 

@@ -6,11 +6,16 @@
 namespace lgmd::sim {
 
 bool parse_texture_kind(const std::string& name, Texture::Kind& out) {
-  if (name == "plain") out = Texture::Kind::plain;
-  else if (name == "checker") out = Texture::Kind::checker;
-  else if (name == "tiles") out = Texture::Kind::tiles;
-  else if (name == "stripes") out = Texture::Kind::stripes;
-  else return false;
+  if (name == "plain")
+    out = Texture::Kind::plain;
+  else if (name == "checker")
+    out = Texture::Kind::checker;
+  else if (name == "tiles")
+    out = Texture::Kind::tiles;
+  else if (name == "stripes")
+    out = Texture::Kind::stripes;
+  else
+    return false;
   return true;
 }
 

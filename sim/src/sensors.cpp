@@ -14,8 +14,7 @@ void Imu::sample(const Quadcopter& quad, Rng& rng, Vec3& gyro, Vec3& accel) cons
   const Vec3 w = quad.state().rates;
   gyro = w + gyro_bias_ + Vec3{rng.normal(c_.gyro_noise), rng.normal(c_.gyro_noise), rng.normal(c_.gyro_noise)};
   const Vec3 f = quad.specific_force();
-  accel =
-      f + accel_bias_ + Vec3{rng.normal(c_.accel_noise), rng.normal(c_.accel_noise), rng.normal(c_.accel_noise)};
+  accel = f + accel_bias_ + Vec3{rng.normal(c_.accel_noise), rng.normal(c_.accel_noise), rng.normal(c_.accel_noise)};
 }
 
 FlowSensor::FlowSensor(const FlowConfig& config, Rng& rng) : c_(config) {

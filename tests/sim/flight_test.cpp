@@ -10,11 +10,12 @@ namespace {
 
 void print_summary(const char* what, const FlightResult& r) {
   const FlightSummary& s = r.summary;
-  std::printf("%s: collided=%d (%s) reached=%d first_det=%.2f min_clear=%.2f avoids=%u slowdowns=%u false=%u "
-              "sim=%.1fs frames=%u wall=%.3fs (%.0fx real time) link=%s\n",
-              what, s.collided, s.collision_with.c_str(), s.reached_goal, s.first_detection_distance_m,
-              s.min_clearance_m, s.avoid_count, s.slowdown_count, s.false_avoid_count, s.sim_seconds, s.frames,
-              s.wall_seconds, s.sim_seconds / s.wall_seconds, s.link_kind.c_str());
+  std::printf(
+      "%s: collided=%d (%s) reached=%d first_det=%.2f min_clear=%.2f avoids=%u slowdowns=%u false=%u "
+      "sim=%.1fs frames=%u wall=%.3fs (%.0fx real time) link=%s\n",
+      what, s.collided, s.collision_with.c_str(), s.reached_goal, s.first_detection_distance_m, s.min_clearance_m,
+      s.avoid_count, s.slowdown_count, s.false_avoid_count, s.sim_seconds, s.frames, s.wall_seconds,
+      s.sim_seconds / s.wall_seconds, s.link_kind.c_str());
   for (const FlightEvent& e : r.events) {
     if (e.kind != "transition" || e.json.find("\"to\":\"avoid\"") != std::string::npos ||
         e.json.find("\"to\":\"slowdown\"") == std::string::npos) {

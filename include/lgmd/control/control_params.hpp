@@ -65,9 +65,9 @@ struct ControlParams {
   float slowdown_speed_m_s = 0.2f;
   float slowdown_time_s = 2.0f;
   float goal_tolerance_m = 0.2f;
-  float turn_hover_s = 2.5f;   ///< hover (and turn round) at the destination before the way back
-  float round_trip = 1.0f;     ///< 1: fly back to the start after the destination; 0: land there
-  float carrot_lead_m = 0.6f;  ///< how far the cruise setpoint may run ahead of the vehicle
+  float turn_hover_s = 2.5f;       ///< hover (and turn round) at the destination before the way back
+  float round_trip = 1.0f;         ///< 1: fly back to the start after the destination; 0: land there
+  float carrot_lead_m = 0.6f;      ///< how far the cruise setpoint may run ahead of the vehicle
   float cruise_accel_m_s2 = 0.6f;  ///< the cruise setpoint's speed changes at most this fast (gentle pitch)
   float command_holdoff_s = 0.5f;  ///< LGMD commands are ignored this long after entering cruise
 };

@@ -49,8 +49,8 @@ class Camera {
  private:
   CameraConfig config_;
   double focal_ = 0.0;
-  double pixel_angle_ = 0.0;    ///< radians per pixel at the centre, for texture filtering
-  std::vector<Vec3> rays_;      ///< unit directions in the body frame, supersample^2 per pixel
+  double pixel_angle_ = 0.0;  ///< radians per pixel at the centre, for texture filtering
+  std::vector<Vec3> rays_;    ///< unit directions in the body frame, supersample^2 per pixel
   std::vector<float> accum_;
 };
 

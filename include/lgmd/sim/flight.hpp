@@ -32,17 +32,17 @@ struct FrameResult {
 /// Something worth a line in events.jsonl.
 struct FlightEvent {
   double t = 0.0;
-  std::string kind;    ///< "transition", "detection", "collision", "end"
-  std::string json;    ///< the remaining fields, as JSON members without braces
+  std::string kind;  ///< "transition", "detection", "collision", "end"
+  std::string json;  ///< the remaining fields, as JSON members without braces
 };
 
 struct FlightSummary {
   bool collided = false;
-  std::string collision_with;  ///< "obstacle", "wall", "ceiling" or ""
-  bool reached_goal = false;   ///< reached the destination without a collision
-  double first_detection_distance_m = -1.0;  ///< clearance when the first avoid command was produced (-1: none)
+  std::string collision_with;                ///< "obstacle", "wall", "ceiling" or ""
+  bool reached_goal = false;                 ///< reached the destination without a collision
+  double first_detection_distance_m = -1.0;  ///< clearance at the first avoid acted on (-1: none)
   double first_detection_ttc_s = -1.0;       ///< that distance over the closing speed then (-1: not closing)
-  double min_clearance_m = -1.0;  ///< least distance from the collision sphere to an obstacle (-1: none)
+  double min_clearance_m = -1.0;             ///< least distance from the collision sphere to an obstacle (-1: none)
   std::uint32_t avoid_count = 0;
   std::uint32_t slowdown_count = 0;
   std::uint32_t false_avoid_count = 0;  ///< avoids with no obstacle ahead within 3 m

@@ -9,16 +9,16 @@ namespace lgmd::sim {
 
 /// Physical parameters. Defaults: a 33 cm (motor-to-motor diagonal), 1 kg quad on a 3S 2200 mAh pack.
 struct QuadParams {
-  double mass = 1.0;                      ///< kg
-  double arm = 0.165;                     ///< motor distance from the centre, m
-  Vec3 inertia{0.0095, 0.0095, 0.0186};   ///< principal moments, kg m^2
-  double k_thrust = 1.0e-5;               ///< thrust = k_thrust * omega^2, N s^2
-  double k_torque = 1.6e-7;               ///< rotor drag torque = k_torque * omega^2, N m s^2
-  double omega_max = 783.0;               ///< rotor speed at full command and full battery, rad/s
-  double motor_tau = 0.03;                ///< first-order motor lag, s
-  Vec3 drag{0.25, 0.25, 0.35};            ///< linear drag (body axes), N per m/s
-  double angular_drag = 0.002;            ///< N m per rad/s
-  double radius = 0.22;                   ///< collision sphere radius (frame + props), m
+  double mass = 1.0;                     ///< kg
+  double arm = 0.165;                    ///< motor distance from the centre, m
+  Vec3 inertia{0.0095, 0.0095, 0.0186};  ///< principal moments, kg m^2
+  double k_thrust = 1.0e-5;              ///< thrust = k_thrust * omega^2, N s^2
+  double k_torque = 1.6e-7;              ///< rotor drag torque = k_torque * omega^2, N m s^2
+  double omega_max = 783.0;              ///< rotor speed at full command and full battery, rad/s
+  double motor_tau = 0.03;               ///< first-order motor lag, s
+  Vec3 drag{0.25, 0.25, 0.35};           ///< linear drag (body axes), N per m/s
+  double angular_drag = 0.002;           ///< N m per rad/s
+  double radius = 0.22;                  ///< collision sphere radius (frame + props), m
   // Battery: 3S LiPo, linear open-circuit voltage from full to empty, internal resistance.
   double capacity_mah = 2200.0;
   double v_full = 12.6;
@@ -33,7 +33,7 @@ struct QuadState {
   Vec3 position{};
   Vec3 velocity{};
   Quat attitude{};
-  Vec3 rates{};  ///< body angular velocity, rad/s
+  Vec3 rates{};                   ///< body angular velocity, rad/s
   std::array<double, 4> omega{};  ///< rotor speeds, rad/s (motor order of lgmd/control/mixer.hpp)
   double charge_used_mah = 0.0;
   bool on_ground = true;

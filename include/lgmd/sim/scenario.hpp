@@ -51,8 +51,7 @@ std::string_view builtin_scenario_text(std::string_view name);
 /// Parses TOML text. `sets` are KEY=VALUE overrides applied first: KEY is a dotted path
 /// ("obstacle.center", "noise.camera") or a bare detector or control parameter name ("T_s",
 /// "cruise_speed_m_s"); VALUE is a TOML value ("30", "[5.0, 2.5]", "\"checker\""). Throws ScenarioError.
-Scenario parse_scenario(std::string_view text, std::string_view source_name,
-                        const std::vector<std::string>& sets = {});
+Scenario parse_scenario(std::string_view text, std::string_view source_name, const std::vector<std::string>& sets = {});
 
 /// A built-in name, or a path to a .toml file.
 Scenario load_scenario(const std::string& name_or_path, const std::vector<std::string>& sets = {});

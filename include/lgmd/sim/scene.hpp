@@ -13,9 +13,9 @@ namespace lgmd::sim {
 struct Texture {
   enum class Kind : std::uint8_t { plain, checker, tiles, stripes };
   Kind kind = Kind::tiles;
-  double cell = 0.25;  ///< m
-  double low = 80.0;   ///< darkest grey
-  double high = 180.0; ///< brightest grey
+  double cell = 0.25;      ///< m
+  double low = 80.0;       ///< darkest grey
+  double high = 180.0;     ///< brightest grey
   std::uint32_t seed = 1;  ///< tiles: which random pattern
 };
 
@@ -31,8 +31,8 @@ struct Box {
 };
 
 struct Scene {
-  Box room{};                 ///< seen from inside; its texture covers the walls
-  Texture floor{};            ///< the room's floor (z = room.min.z)
+  Box room{};       ///< seen from inside; its texture covers the walls
+  Texture floor{};  ///< the room's floor (z = room.min.z)
   Texture ceiling{Texture::Kind::plain, 1.0, 200.0, 200.0, 1};
   std::vector<Box> obstacles;  ///< seen from outside
 

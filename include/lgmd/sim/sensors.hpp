@@ -8,10 +8,10 @@
 namespace lgmd::sim {
 
 struct ImuConfig {
-  double gyro_noise = 0.005;        ///< rad/s, per sample
-  double gyro_bias = 0.003;         ///< rad/s, sigma of the constant per-axis bias drawn at start
-  double accel_noise = 0.05;        ///< m/s^2, per sample
-  double accel_bias = 0.05;         ///< m/s^2, sigma of the constant bias
+  double gyro_noise = 0.005;  ///< rad/s, per sample
+  double gyro_bias = 0.003;   ///< rad/s, sigma of the constant per-axis bias drawn at start
+  double accel_noise = 0.05;  ///< m/s^2, per sample
+  double accel_bias = 0.05;   ///< m/s^2, sigma of the constant bias
 };
 
 /// Sampled at the control rate.
@@ -27,10 +27,10 @@ class Imu {
 };
 
 struct FlowConfig {
-  double rate_hz = 100.0;      ///< samples per second
-  double noise = 0.02;         ///< rad/s of flow noise per sample
-  double scale_error = 0.02;   ///< sigma of a constant scale factor error (lens, calibration)
-  double max_flow = 8.0;       ///< rad/s: faster ground motion saturates
+  double rate_hz = 100.0;     ///< samples per second
+  double noise = 0.02;        ///< rad/s of flow noise per sample
+  double scale_error = 0.02;  ///< sigma of a constant scale factor error (lens, calibration)
+  double max_flow = 8.0;      ///< rad/s: faster ground motion saturates
 };
 
 /// The ground's apparent angular velocity beneath the vehicle, rotation compensated (as the PX4Flow

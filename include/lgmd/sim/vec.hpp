@@ -17,9 +17,15 @@ struct Vec3 {
   Vec3& operator+=(Vec3 b) { return *this = *this + b; }
 };
 
-inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
+inline double dot(Vec3 a, Vec3 b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline Vec3 cross(Vec3 a, Vec3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double norm(Vec3 a) {
+  return std::sqrt(dot(a, a));
+}
 
 /// Unit quaternion w + xi + yj + zk rotating body vectors into the world.
 struct Quat {
@@ -44,7 +50,9 @@ inline Vec3 rotate(Quat q, Vec3 v) {
   return v + q.w * t + cross(u, t);
 }
 /// World vector v in the body frame (R^T v).
-inline Vec3 rotate_inverse(Quat q, Vec3 v) { return rotate(Quat{q.w, -q.x, -q.y, -q.z}, v); }
+inline Vec3 rotate_inverse(Quat q, Vec3 v) {
+  return rotate(Quat{q.w, -q.x, -q.y, -q.z}, v);
+}
 
 /// ZYX roll, pitch, yaw (rad).
 struct Euler {
