@@ -1,0 +1,147 @@
+#!/usr/bin/env python3
+"""Plots for the lgmd CLI (lgmd plot, lgmd layers, lgmd experiment), driven by a JSON spec.
+
+  lgmd_plot.py records SPEC.json   # 100*kappa and FFI against time, one panel per records file
+  lgmd_plot.py layers SPEC.json    # input frame and its P, S, G maps for chosen frames
+
+The C++ side writes the spec and the data; this script only draws. Spec fields are documented in
+records_figure() and layers_figure().
+"""
+import csv
+import json
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+except ImportError as error:  # the CLI checks first; this is for direct use
+    sys.stderr.write(
+        "lgmd_plot.py: matplotlib and numpy are needed (%s): apt-get install python3-matplotlib python3-numpy\n"
+        % error
+    )
+    sys.exit(3)
+
+# Line colours that stay distinguishable in print and for colour-blind readers (Okabe-Ito).
+KAPPA = "#0072B2"
+FFI = "#E69F00"
+SPIKE = "#009E73"
+COLLISION = "#D55E00"
+CONTACT = "#000000"
+
+
+def read_records(path):
+    """The CSV written by `lgmd detect` (header frame,K,kappa,ffi,spike,collision,ffi_alarm,command)."""
+    frames, kappa, ffi, spike, collision = [], [], [], [], []
+    with open(path, newline="") as handle:
+        for row in csv.DictReader(handle):
+            frames.append(int(row["frame"]))
+            kappa.append(float(row["kappa"]))
+            ffi.append(float(row["ffi"]))
+            spike.append(row["spike"] == "1")
+            collision.append(row["collision"] == "1")
+    return (np.array(frames), np.array(kappa), np.array(ffi), np.array(spike, dtype=bool),
+            np.array(collision, dtype=bool))
+
+
+def records_panel(ax, panel, spec):
+    fps = float(spec.get("fps") or 0) or 30.0
+    frames, kappa, ffi, spike, collision = read_records(panel["csv"])
+    t = frames / fps
+    ax.plot(t, 100.0 * kappa, color=KAPPA, lw=1.4, label="100·κ (LGMD output)")
+    ax.plot(t, ffi, color=FFI, lw=1.2, label="FFI (mean |ΔL|, grey levels)")
+    ax.axhline(spec["T_s"], color=KAPPA, ls="--", lw=0.9, label="T_s = %g" % spec["T_s"])
+    ax.axhline(spec["T_FFI"], color=FFI, ls="--", lw=0.9, label="T_FFI = %g" % spec["T_FFI"])
+    if spike.any():
+        ax.plot(t[spike], 100.0 * kappa[spike], "|", color=SPIKE, ms=9, mew=1.5, label="spike")
+    if collision.any():
+        first = frames[collision][0]
+        ax.axvline(first / fps, color=COLLISION, lw=1.6,
+                   label="first collision (frame %d)" % first)
+    contact = panel.get("contact", -1)
+    if contact is not None and contact >= 0:
+        ax.axvline(contact / fps, color=CONTACT, ls=":", lw=1.6, label="contact (frame %d)" % contact)
+    top = max(105.0, float(np.max(ffi)) * 1.08 if len(ffi) else 0.0, spec["T_FFI"] * 1.1)
+    ax.set_ylim(0.0, top)
+    if len(t):
+        ax.set_xlim(0.0, max(t[-1], 1.0 / fps))
+    ax.set_title(panel.get("label", panel["csv"]), fontsize=10)
+    ax.set_ylabel("100·κ, FFI (grey levels)")
+    ax.grid(alpha=0.25)
+    ax.legend(fontsize=7, loc="upper left", framealpha=0.85)
+
+
+def records_figure(spec):
+    """spec: {"title", "fps", "T_s", "T_FFI", "dpi", "columns", "outputs": [paths],
+    "panels": [{"csv", "label", "contact" (frame or -1)}]}."""
+    panels = spec["panels"]
+    columns = max(1, min(int(spec.get("columns", 1)), len(panels)))
+    rows = (len(panels) + columns - 1) // columns
+    fig, axes = plt.subplots(rows, columns, figsize=(6.4 * columns, 3.2 * rows + 0.6), squeeze=False)
+    for k, panel in enumerate(panels):
+        records_panel(axes[k // columns][k % columns], panel, spec)
+    for k in range(len(panels), rows * columns):
+        axes[k // columns][k % columns].set_visible(False)
+    for c in range(columns):
+        for r in range(rows):
+            if r == rows - 1 or rows * columns - len(panels) > 0:
+                axes[r][c].set_xlabel("time (s)")
+    fig.suptitle(spec.get("title", "LGMD records"), fontsize=12)
+    fig.tight_layout()
+    for path in spec["outputs"]:
+        fig.savefig(path, dpi=spec.get("dpi", 120))
+    plt.close(fig)
+
+
+def layers_figure(spec):
+    """spec: {"title", "width", "height", "maps" (raw float32 file: for each frame, the input L, P, S and G
+    maps of height x width, row-major), "frames": [frame numbers], "dpi", "outputs": [paths]}."""
+    w, h = int(spec["width"]), int(spec["height"])
+    frames = spec["frames"]
+    data = np.fromfile(spec["maps"], dtype="<f4").reshape(len(frames), 4, h, w)
+    names = ["input L (grey level)", "P = L_f − L_{f−1}", "S (summation)", "G (grouping, before T_de)"]
+    scale = 2.2 * max(1.0, 99.0 / max(w, h) * 1.0)
+    fig, axes = plt.subplots(len(frames), 4, figsize=(4 * scale * w / max(w, h) + 2.4, len(frames) *
+                                                       scale * h / max(w, h) + 0.9), squeeze=False)
+    for r, frame in enumerate(frames):
+        for c in range(4):
+            ax = axes[r][c]
+            image = data[r, c]
+            if c == 0:
+                shown = ax.imshow(image, cmap="gray", vmin=0, vmax=255, interpolation="nearest")
+            else:
+                limit = float(np.max(np.abs(image))) or 1.0
+                shown = ax.imshow(image, cmap="RdBu_r", vmin=-limit, vmax=limit, interpolation="nearest")
+            bar = fig.colorbar(shown, ax=ax, fraction=0.046, pad=0.03)
+            bar.ax.tick_params(labelsize=6)
+            ax.set_title("frame %d: %s" % (frame, names[c]), fontsize=8)
+            ax.tick_params(labelsize=6)
+            if r == len(frames) - 1:
+                ax.set_xlabel("x (px)", fontsize=7)
+            if c == 0:
+                ax.set_ylabel("y (px)", fontsize=7)
+    fig.suptitle(spec.get("title", "LGMD layers") + "  (colour: red > 0, blue < 0)", fontsize=10)
+    fig.tight_layout()
+    for path in spec["outputs"]:
+        fig.savefig(path, dpi=spec.get("dpi", 120))
+    plt.close(fig)
+
+
+def main(argv):
+    if len(argv) != 3 or argv[1] not in ("records", "layers"):
+        sys.stderr.write("usage: lgmd_plot.py records|layers SPEC.json\n")
+        return 2
+    with open(argv[2]) as handle:
+        spec = json.load(handle)
+    try:
+        (records_figure if argv[1] == "records" else layers_figure)(spec)
+    except (OSError, KeyError, ValueError) as error:
+        sys.stderr.write("lgmd_plot.py: %s: %s\n" % (argv[2], error))
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
