@@ -4,9 +4,11 @@ find_package(CLI11 REQUIRED)
 add_executable(lgmd
   main.cpp
   detect_command.cpp
+  listen_command.cpp
+  link_options.cpp
   params_command.cpp
   param_options.cpp
   input_options.cpp
   progress.cpp)
 target_compile_definitions(lgmd PRIVATE LGMD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(lgmd PRIVATE lgmd_io lgmd_core CLI11::CLI11 lgmd_warnings)
+target_link_libraries(lgmd PRIVATE lgmd_link_host lgmd_io lgmd_core CLI11::CLI11 lgmd_warnings)

@@ -8,5 +8,6 @@ namespace lgmd::cli {
 
 void add_detect_command(CLI::App& app);
 void add_params_command(CLI::App& app);
+void add_listen_command(CLI::App& app);
 
 }  // namespace lgmd::cli

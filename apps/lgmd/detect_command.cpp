@@ -12,6 +12,7 @@
 #include "lgmd/io/frame_source.hpp"
 #include "lgmd/io/record_format.hpp"
 #include "lgmd/io/run_detector.hpp"
+#include "link_options.hpp"
 #include "param_options.hpp"
 #include "progress.hpp"
 #include "stopwatch.hpp"
@@ -24,6 +25,7 @@ struct DetectOptions {
   std::string input;
   InputOptions in;
   ParamOptions params;
+  LinkOptions link;
   std::string format = "csv";
   std::string output = "-";
   bool quiet = false;
@@ -84,6 +86,7 @@ void run(const DetectOptions& o) {
   std::unique_ptr<io::FrameSource> source = io::open_source(o.input, open_options(o.in));
   OutputFile out(o.output);
   io::RecordWriter writer(out.file, format);
+  LinkOutputs link(o.link, params);
   Progress progress(!o.quiet, source->info().frames);
   Tally tally;
   const Stopwatch clock;
@@ -91,6 +94,7 @@ void run(const DetectOptions& o) {
   try {
     io::run_detector(*source, params, [&](const Record& r) {
       writer.write(r);
+      link.write(r);
       tally.add(r);
       progress.update(tally.frames);
     });
@@ -98,6 +102,7 @@ void run(const DetectOptions& o) {
     input_error = e.what();  // the records so far are kept, then the error is reported
   }
   writer.flush();
+  link.finish();
   progress.finish();
   if (!o.quiet && (tally.frames > 0 || !input_error)) {
     print_summary(tally, clock.seconds());
@@ -118,6 +123,7 @@ void add_detect_command(CLI::App& app) {
       ->required();
   add_input_options(*cmd, options->in);
   add_param_options(*cmd, options->params);
+  add_link_options(*cmd, options->link);
   cmd->add_option("--format", options->format, "Record format: csv or jsonl")
       ->check(CLI::IsMember({"csv", "jsonl"}))
       ->capture_default_str();
@@ -130,7 +136,8 @@ void add_detect_command(CLI::App& app) {
       "  lgmd detect clip.y4m --set T_s=30 --set s_rule=rectified --format jsonl\n"
       "  ffmpeg -i clip.mp4 -vf scale=99:72:flags=area,format=gray -f yuv4mpegpipe -strict -1 - | lgmd detect -\n"
       "  lgmd detect ov7670.raw --yuyv --size 99x72\n"
-      "  lgmd detect /dev/video0 --resize 99x72\n");
+      "  lgmd detect /dev/video0 --resize 99x72\n"
+      "  lgmd detect clip.y4m --serial /dev/ttyUSB0 --baud 115200 --mavlink udp:127.0.0.1:14550\n");
   cmd->callback([options] { run(*options); });
 }
 

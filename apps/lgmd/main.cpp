@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   lgmd::cli::add_detect_command(app);
   lgmd::cli::add_params_command(app);
+  lgmd::cli::add_listen_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,6 +8,11 @@
 
 #include "test_frames.hpp"
 
+// The replacement pair below is malloc/free on purpose; GCC cannot see that they match.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace

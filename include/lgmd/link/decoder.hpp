@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 
 #include "lgmd/link/protocol.hpp"
 
@@ -37,7 +38,8 @@ class Decoder {
   template <typename F>
   void feed(std::span<const std::uint8_t> bytes, F&& on_frame) {
     feed(
-        bytes, [](const Frame& frame, void* ctx) { (*static_cast<F*>(ctx))(frame); }, static_cast<void*>(&on_frame));
+        bytes, [](const Frame& frame, void* ctx) { (*static_cast<std::remove_reference_t<F>*>(ctx))(frame); },
+        const_cast<void*>(static_cast<const void*>(&on_frame)));
   }
 
   /// Ends the stream: gives up the incomplete candidate, if any, and decodes any frame hidden
@@ -46,7 +48,8 @@ class Decoder {
 
   template <typename F>
   void finish(F&& on_frame) {
-    finish([](const Frame& frame, void* ctx) { (*static_cast<F*>(ctx))(frame); }, static_cast<void*>(&on_frame));
+    finish([](const Frame& frame, void* ctx) { (*static_cast<std::remove_reference_t<F>*>(ctx))(frame); },
+           const_cast<void*>(static_cast<const void*>(&on_frame)));
   }
 
   [[nodiscard]] const DecoderStats& stats() const { return stats_; }
