@@ -33,10 +33,10 @@ struct GrayImage {
 
 /// What a source knows about its stream before reading it.
 struct SourceInfo {
-  std::string name;                      ///< the input as the user named it, for messages
-  Size size{};                           ///< size of the frames read() returns (after --resize)
-  double fps = 0.0;                      ///< frames per second, 0 when unknown
-  std::optional<std::int64_t> frames;    ///< frame count when the container says so
+  std::string name;                    ///< the input as the user named it, for messages
+  Size size{};                         ///< size of the frames read() returns (after --resize)
+  double fps = 0.0;                    ///< frames per second, 0 when unknown
+  std::optional<std::int64_t> frames;  ///< frame count when the container says so
 };
 
 /// A stream of gray frames, all of one size.
@@ -53,22 +53,28 @@ class FrameSource {
 
 /// How to open an input.
 struct OpenOptions {
-  bool yuyv = false;                ///< raw YUYV (YUV 4:2:2) frames, as the OV7670 gives them
-  std::optional<Size> yuyv_size;    ///< required with yuyv
-  std::optional<Size> resize;       ///< area-average every frame to this size
-  double yuyv_fps = 30.0;           ///< frame rate to report for raw YUYV
+  bool yuyv = false;              ///< raw YUYV (YUV 4:2:2) frames, as the OV7670 gives them
+  std::optional<Size> yuyv_size;  ///< required with yuyv
+  std::optional<Size> resize;     ///< area-average every frame to this size
+  double yuyv_fps = 30.0;         ///< frame rate to report for raw YUYV
 };
 
-/// Opens INPUT: a Y4M file or "-" (Y4M on stdin); a folder of PGM/PNG images or a printf
-/// pattern ("frames/%04d.png"); raw YUYV with options.yuyv; a V4L2 camera ("/dev/video0");
-/// or any video file OpenCV's videoio opens (mp4, avi, mkv, webm, ogv). Colour is converted to
-/// gray with the BT.601 luma weights. Throws InputError when the input cannot be opened.
+/// Opens INPUT: a Y4M file or "-" (Y4M on stdin); a folder of PGM/PNG/PPM images (sorted by name) or a
+/// printf pattern ("frames/%04d.png", from index 0 or 1 to the first gap); one image file; raw YUYV with
+/// options.yuyv (a file or "-"); a V4L2 camera ("/dev/video0"); or any video file OpenCV's videoio opens
+/// with its FFmpeg backend (mp4, avi, mkv, webm, ogv). A file is Y4M by its .y4m name or its YUV4MPEG2
+/// magic. Colour is converted to gray with the BT.601 luma weights (cv::COLOR_BGR2GRAY). A missing or
+/// unreadable file is reported before OpenCV sees it. Throws InputError when the input cannot be opened.
+/// Y4M and YUYV reading allocate nothing per frame once the first frame has sized the buffers; the OpenCV
+/// readers reuse our buffers, but their decoders allocate internally.
 std::unique_ptr<FrameSource> open_source(const std::string& input, const OpenOptions& options);
 
 /// Parses "WxH" (e.g. "99x72"); throws InputError on anything else or on sides outside 1..8192.
 Size parse_size(const std::string& text);
 
-/// Area-averaging resize of a gray image (OpenCV INTER_AREA); `out` is resized to `size`.
+/// Area-averaging resize of a gray image: cv::resize(..., cv::INTER_AREA) of OpenCV 4.6 (each output pixel is
+/// the area-weighted mean of the input pixels it covers, rounded to nearest; when enlarging, INTER_AREA is
+/// bilinear). `out` is resized to `size` and must not alias `in`. Throws InputError on an empty size.
 void resize_area(const FrameView& in, Size size, GrayImage& out);
 
 }  // namespace lgmd::io
