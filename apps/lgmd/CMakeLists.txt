@@ -7,8 +7,14 @@ add_executable(lgmd
   listen_command.cpp
   link_options.cpp
   params_command.cpp
+  stimulus_command.cpp
+  experiment_command.cpp
+  evaluate_command.cpp
+  plot_command.cpp
+  layers_command.cpp
   param_options.cpp
   input_options.cpp
   progress.cpp)
 target_compile_definitions(lgmd PRIVATE LGMD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lgmd PRIVATE lgmd_link_host lgmd_io lgmd_core CLI11::CLI11 lgmd_warnings)
+target_link_libraries(lgmd PRIVATE lgmd_eval lgmd_stimulus)

@@ -8,6 +8,11 @@ namespace lgmd::cli {
 
 void add_detect_command(CLI::App& app);
 void add_params_command(CLI::App& app);
+void add_stimulus_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
+void add_evaluate_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
+void add_layers_command(CLI::App& app);
 void add_listen_command(CLI::App& app);
 
 }  // namespace lgmd::cli

@@ -60,6 +60,7 @@ void run(const EvaluateOptions& o) {
              eval::evaluation_json(results, summary, context).dump(1) + "\n");
   write_text((std::filesystem::path(o.output) / "evaluation.md").string(), md);
   std::fputs(md.c_str(), stdout);
+  std::fflush(stdout);  // the table before the summary line on stderr
   if (!o.quiet) {
     std::fprintf(
         stderr, "lgmd evaluate: %zu clips in %.1f s on %u threads; wrote %s/evaluation.json and %s/evaluation.md\n",

@@ -343,6 +343,7 @@ void run(const ExperimentOptions& o) {
                                              .dump(1)
                                       << '\n';
   std::fputs(md.c_str(), stdout);
+  std::fflush(stdout);  // the table before the summary line on stderr
   std::fprintf(stderr, "lgmd experiment: %zu cases in %.1f s; wrote %s/summary.md, summary.json, records/",
                cases.size(), clock.seconds(), o.output.c_str());
   for (const std::string& file : written) {

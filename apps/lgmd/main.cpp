@@ -15,6 +15,11 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   lgmd::cli::add_detect_command(app);
   lgmd::cli::add_params_command(app);
+  lgmd::cli::add_stimulus_command(app);
+  lgmd::cli::add_experiment_command(app);
+  lgmd::cli::add_evaluate_command(app);
+  lgmd::cli::add_plot_command(app);
+  lgmd::cli::add_layers_command(app);
   lgmd::cli::add_listen_command(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,106 @@
+// End to end: `lgmd evaluate` on a folder of generated stimuli, on a CSV manifest and on the shared clips.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+namespace lgmd::test {
+namespace {
+
+void make_stimuli(const TempDir& dir) {
+  std::filesystem::create_directories(dir.path() / "stim");
+  const std::string out = dir.file("stim");
+  ASSERT_EQ(run_lgmd("stimulus approach -d 2 -v 2 -o '" + out + "/approach.y4m'").status, 0);
+  ASSERT_EQ(run_lgmd("stimulus static --frames 20 -o '" + out + "/static.y4m'").status, 0);
+  ASSERT_EQ(run_lgmd("stimulus grating --drift 8 --period 24 --frames 30 -o '" + out + "/grating.y4m'").status, 0);
+}
+
+TEST(EvaluateCli, StimulusFolderSameResultOnOneAndTwoThreads) {
+  const TempDir dir;
+  make_stimuli(dir);
+  const CommandResult one = run_lgmd("evaluate '" + dir.file("stim") + "' -j 1 -q -o '" + dir.file("e1") + "'");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const CommandResult two =
+      run_lgmd("evaluate '" + dir.file("stim") + "' -j 2 -q --records -o '" + dir.file("e2") + "'");
+  ASSERT_EQ(two.status, 0) << two.err;
+  const std::string json1 = read_file(dir.file("e1/evaluation.json"));
+  EXPECT_EQ(json1, read_file(dir.file("e2/evaluation.json")));
+  EXPECT_EQ(one.out, read_file(dir.file("e1/evaluation.md")));
+  const nlohmann::json j = nlohmann::json::parse(json1);
+  ASSERT_EQ(j["clips"].size(), 3u);
+  EXPECT_EQ(j["clips"][0]["name"], "approach.y4m");
+  EXPECT_EQ(j["clips"][0]["contact_frame"], 30);
+  EXPECT_EQ(j["clips"][0]["frames"], 31);
+  EXPECT_EQ(j["clips"][1]["name"], "grating.y4m");
+  EXPECT_EQ(j["clips"][1]["outcome"], "correct rejection");  // FFI keeps the fast grating from spiking
+  EXPECT_EQ(j["clips"][2]["outcome"], "correct rejection");  // noise only
+  EXPECT_EQ(j["summary"]["non_collision_clips"], 2);
+  EXPECT_TRUE(std::filesystem::exists(dir.file("e2/records/approach.csv")));
+}
+
+TEST(EvaluateCli, CsvManifestWithRelativePaths) {
+  const TempDir dir;
+  make_stimuli(dir);
+  std::ofstream(dir.file("m.csv")) << "path,kind,collision,contact_frame,note\n"
+                                      "stim/approach.y4m,approach,1,30,generated\n"
+                                      "stim/static.y4m,static,0,-1,\"noise, only\"\n";
+  const CommandResult r = run_lgmd("evaluate '" + dir.file("m.csv") + "' -q -o '" + dir.file("e") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir.file("e/evaluation.json")));
+  EXPECT_EQ(j["clips"][0]["name"], "stim/approach.y4m");
+  EXPECT_EQ(j["clips"][1]["outcome"], "correct rejection");
+  EXPECT_NE(r.out.find("| stim/static.y4m | static | none | 20 |"), std::string::npos) << r.out;
+}
+
+TEST(EvaluateCli, ErrorsAreOneLineAndNonZero) {
+  const TempDir dir;
+  CommandResult r = run_lgmd("evaluate '" + dir.file("missing.csv") + "' -o '" + dir.file("e") + "'");
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(count_lines(r.err), 1u) << r.err;
+  std::ofstream(dir.file("bad.csv")) << "path,kind,collision,contact_frame\nx.y4m,approach,maybe,3\n";
+  r = run_lgmd("evaluate '" + dir.file("bad.csv") + "' -o '" + dir.file("e") + "'");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("bad.csv:2: collision must be 0 or 1"), std::string::npos) << r.err;
+  // A listed clip that does not exist: the report is still written, the exit status says it failed.
+  std::ofstream(dir.file("gone.csv")) << "path,kind,collision,contact_frame\ngone.y4m,approach,1,3\n";
+  r = run_lgmd("evaluate '" + dir.file("gone.csv") + "' -q -o '" + dir.file("e") + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(std::filesystem::exists(dir.file("e/evaluation.json")));
+  r = run_lgmd("evaluate '" + dir.file("gone.csv") + "' --set T_s=-4 -o '" + dir.file("e") + "'");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("T_s"), std::string::npos) << r.err;
+}
+
+// The numbers of notes/model-behaviour.md (an independent implementation) on the shared clips at 99x72.
+TEST(EvaluateCli, SharedManifestAtPaperResolutionMatchesTheIndependentNumbers) {
+  const std::string manifest = std::string(LGMD_SHARED_DATA) + "/manifest.csv";
+  if (!std::filesystem::exists(manifest)) {
+    GTEST_SKIP() << "no shared data";
+  }
+  const TempDir dir;
+  const CommandResult r = run_lgmd("evaluate '" + manifest + "' --resize 99x72 -q -o '" + dir.file("e") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir.file("e/evaluation.json")));
+  std::map<std::string, int> first;
+  for (const auto& clip : j["clips"]) {
+    first[clip["name"].get<std::string>()] = clip["first_collision"].get<int>();
+  }
+  EXPECT_EQ(first["synthetic/da.avi"], 31);
+  EXPECT_EQ(first["synthetic/la.avi"], 31);
+  EXPECT_EQ(first["synthetic/dr.avi"], -1);
+  EXPECT_EQ(first["synthetic/lr.avi"], 19);
+  EXPECT_EQ(first["synthetic/dth.avi"], 20);
+  EXPECT_EQ(first["synthetic/grating.avi"], -1);
+  EXPECT_EQ(first["vehicle-crash/c02.mp4"], 86);
+  EXPECT_EQ(first["vehicle-crash/nc03.mp4"], -1);
+  EXPECT_EQ(first["vehicle-crash/nc07.mp4"], -1);
+  EXPECT_EQ(j["summary"]["hits"], 3);
+  EXPECT_EQ(j["summary"]["false_alarms"], 2);
+  EXPECT_EQ(j["summary"]["median_lead_frames"], 5.0);
+}
+
+}  // namespace
+}  // namespace lgmd::test
