@@ -70,7 +70,7 @@ def records_panel(ax, panel, spec):
     ax.set_title(panel.get("label", panel["csv"]), fontsize=10)
     ax.set_ylabel("100·κ, FFI (grey levels)")
     ax.grid(alpha=0.25)
-    ax.legend(fontsize=7, loc="upper left", framealpha=0.85)
+    ax.legend(fontsize=7, loc="best", framealpha=0.85)
 
 
 def records_figure(spec):
