@@ -17,6 +17,7 @@ add_library(lgmd_io STATIC
   src/resize.cpp
   src/input_file.cpp
   src/gray.cpp
+  src/image_formats.cpp
   src/run_detector.cpp)
 target_include_directories(lgmd_io PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE src)
 target_include_directories(lgmd_io SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})

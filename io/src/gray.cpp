@@ -25,18 +25,6 @@ bool to_gray(const cv::Mat& image, GrayImage& out) {
   return true;
 }
 
-void limit_opencv_image_size() {
-  static const bool done = [] {
-    const std::string side = std::to_string(kMaxSide);
-    const std::string pixels = std::to_string(static_cast<long long>(kMaxSide) * kMaxSide);
-    ::setenv("OPENCV_IO_MAX_IMAGE_WIDTH", side.c_str(), 0);
-    ::setenv("OPENCV_IO_MAX_IMAGE_HEIGHT", side.c_str(), 0);
-    ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", pixels.c_str(), 0);
-    return true;
-  }();
-  (void)done;
-}
-
 void quiet_opencv_log() {
   static const bool done = [] {
     if (std::getenv("OPENCV_LOG_LEVEL") == nullptr)

@@ -12,10 +12,6 @@ namespace lgmd::io::detail {
 /// OpenCV's 14-bit fixed point. Returns false, leaving `out` unchanged, for any other pixel type.
 bool to_gray(const cv::Mat& image, GrayImage& out);
 
-/// Makes OpenCV's image decoders refuse images larger than 8192 x 8192 before allocating them (unless the
-/// user set the OPENCV_IO_MAX_IMAGE_* variables). Must run before the first decode; idempotent.
-void limit_opencv_image_size();
-
 /// Silences OpenCV's and FFmpeg's own log lines (we report errors ourselves, in one line), unless the user set
 /// OPENCV_LOG_LEVEL / OPENCV_FFMPEG_LOGLEVEL / OPENCV_FFMPEG_DEBUG. Must run before the first video is opened.
 void quiet_opencv_log();

@@ -11,10 +11,13 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "gray.hpp"
+#include "image_formats.hpp"
 #include "sources.hpp"
 
 namespace lgmd::io::detail {
 namespace {
+
+constexpr std::uint64_t kMaxImageFile = std::uint64_t{512} << 20;  // an 8192x8192 16-bit PPM is 403 MB
 
 bool is_regular_file(const std::string& path) {
   struct stat st {};
@@ -87,7 +90,6 @@ class ImageSequence final : public FrameSource {
   /// `path_of(i)` is the file of frame i, or "" after the last frame.
   ImageSequence(std::string name, std::function<std::string(std::int64_t)> path_of, std::optional<std::int64_t> frames)
       : path_of_(std::move(path_of)) {
-    limit_opencv_image_size();
     quiet_opencv_log();
     info_.name = std::move(name);
     info_.frames = frames;
@@ -116,33 +118,48 @@ class ImageSequence final : public FrameSource {
     if (path.empty()) return false;
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (file == nullptr) throw frame_error(path, next_, std::string("cannot open (") + std::strerror(errno) + ")");
-    bytes_.clear();
-    std::uint8_t chunk[65536];
-    for (;;) {
-      const std::size_t n = std::fread(chunk, 1, sizeof chunk, file);
-      bytes_.insert(bytes_.end(), chunk, chunk + n);
-      if (n < sizeof chunk) break;
+    struct stat st {};
+    const bool sized = ::fstat(::fileno(file), &st) == 0 && S_ISREG(st.st_mode);
+    if (!sized || static_cast<std::uint64_t>(st.st_size) > kMaxImageFile) {
+      std::fclose(file);
+      throw frame_error(path, next_, sized ? "image file larger than 512 MB" : "not a regular file");
     }
-    const bool read_failed = std::ferror(file) != 0;
+    bytes_.resize(static_cast<std::size_t>(st.st_size));
+    const std::size_t got = std::fread(bytes_.data(), 1, bytes_.size(), file);
     std::fclose(file);
-    if (read_failed) throw frame_error(path, next_, "read error");
-    bool decoded = false;
+    if (got != bytes_.size()) throw frame_error(path, next_, "read error");
+    switch (image_kind(bytes_.data(), bytes_.size())) {
+      case ImageKind::pnm:
+        if (const std::string why = decode_pnm(bytes_.data(), bytes_.size(), out); !why.empty()) {
+          throw frame_error(path, next_, why);
+        }
+        check_size(path, out.size);
+        return true;
+      case ImageKind::png:
+        if (const std::string why = check_png(bytes_.data(), bytes_.size()); !why.empty()) {
+          throw frame_error(path, next_, why);
+        }
+        break;
+      case ImageKind::other: throw frame_error(path, next_, "not a PGM, PPM or PNG image");
+    }
     try {
       // IMREAD_ANYCOLOR: 8-bit gray stays gray; colour (alpha dropped) comes as BGR, which to_gray converts.
       // A fresh Mat each time: imdecode into a placeholder leaves the old image there when decoding fails.
       decoded_ = cv::imdecode(cv::Mat(1, static_cast<int>(bytes_.size()), CV_8UC1, bytes_.data()), cv::IMREAD_ANYCOLOR);
-      decoded = !decoded_.empty();
     } catch (const cv::Exception&) {
-      decoded = false;
+      decoded_.release();
     }
-    if (!decoded) throw frame_error(path, next_, "cannot decode image (corrupt, or larger than 8192x8192)");
-    if (next_ > 0 && !(Size{decoded_.cols, decoded_.rows} == info_.size)) {
-      throw frame_error(path, next_,
-                        "image size " + size_text(Size{decoded_.cols, decoded_.rows}) +
-                            " differs from the first image's " + size_text(info_.size));
-    }
+    if (decoded_.empty()) throw frame_error(path, next_, "cannot decode PNG image");
+    check_size(path, Size{decoded_.cols, decoded_.rows});
     if (!to_gray(decoded_, out)) throw frame_error(path, next_, "unsupported pixel format");
     return true;
+  }
+
+  void check_size(const std::string& path, Size size) const {
+    if (next_ > 0 && !(size == info_.size)) {
+      throw frame_error(path, next_,
+                        "image size " + size_text(size) + " differs from the first image's " + size_text(info_.size));
+    }
   }
 
   std::function<std::string(std::int64_t)> path_of_;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
+#include <random>
 
 #include "io_test_util.hpp"
 
@@ -123,15 +124,140 @@ TEST(ImageSequence, SizeChangeMidStreamNamesTheFileAndFrame) {
 TEST(ImageSequence, CorruptImageNamesTheFileAndFrame) {
   TempDir dir;
   write_image(dir.file("0000.png"), gray_frame({4, 4}, 0));
-  test::write_file(dir.file("0001.png"), {0x89, 'P', 'N', 'G', 1, 2, 3});
+  test::Bytes png = test::read_file(dir.file("0000.png"));
+  png.resize(40);  // cut inside the first data chunk
+  test::write_file(dir.file("0001.png"), png);
   auto source = open_source(dir.str(), {});
   GrayImage image;
   ASSERT_TRUE(source->read(image));
   EXPECT_EQ(input_error_of([&] { source->read(image); }),
-            dir.file("0001.png") + ": frame 1: cannot decode image (corrupt, or larger than 8192x8192)");
-  // A corrupt first image fails at open.
-  EXPECT_EQ(input_error_of([&] { open_source(dir.file("0001.png"), {}); }),
-            dir.file("0001.png") + ": frame 0: cannot decode image (corrupt, or larger than 8192x8192)");
+            dir.file("0001.png") + ": frame 1: truncated PNG (no IEND chunk)");
+  // A bad first image fails at open.
+  test::write_file(dir.file("x.png"), {'G', 'I', 'F', '8', '9', 'a'});
+  EXPECT_EQ(input_error_of([&] { open_source(dir.file("x.png"), {}); }),
+            dir.file("x.png") + ": frame 0: not a PGM, PPM or PNG image");
+}
+
+/// A file of `text` (the PNM header and any ASCII raster) followed by `raster` bytes.
+std::string pnm_file(const TempDir& dir, const std::string& name, const std::string& text,
+                     const test::Bytes& raster = {}) {
+  test::Bytes bytes(text.begin(), text.end());
+  bytes.insert(bytes.end(), raster.begin(), raster.end());
+  test::write_file(dir.file(name), bytes);
+  return dir.file(name);
+}
+
+TEST(Pnm, BinaryAsciiCommentsAndMaxval) {
+  TempDir dir;
+  auto one = [&](const std::string& path) {
+    auto source = open_source(path, {});
+    const auto frames = read_all(*source);
+    EXPECT_EQ(frames.size(), 1U);
+    return frames.empty() ? test::Bytes{} : frames[0];
+  };
+  EXPECT_EQ(one(pnm_file(dir, "a.pgm", "P5\n# made by hand\n3 2\n255\n", {0, 1, 2, 253, 254, 255})),
+            (test::Bytes{0, 1, 2, 253, 254, 255}));
+  EXPECT_EQ(one(pnm_file(dir, "b.pgm", "P2\n# a comment\n3 1 255\n 7\n 8\n9 ")), (test::Bytes{7, 8, 9}));
+  // maxval 1000: v * 255 / 1000 rounded: 0, 128 (127.5 up), 255.
+  EXPECT_EQ(one(pnm_file(dir, "c.pgm", "P5 3 1 1000\n", {0, 0, 0x01, 0xf4, 0x03, 0xe8})), (test::Bytes{0, 128, 255}));
+  // 16-bit big-endian samples with maxval 65535: 0x1234 -> 18.14 -> 18.
+  EXPECT_EQ(one(pnm_file(dir, "d.pgm", "P5 1 1 65535\n", {0x12, 0x34})), (test::Bytes{18}));
+  // P3: red, green, blue -> (4899 R + 9617 G + 1868 B + 8192) >> 14 = 76, 150, 29.
+  EXPECT_EQ(one(pnm_file(dir, "e.ppm", "P3 3 1 255\n255 0 0  0 255 0  0 0 255\n")), (test::Bytes{76, 150, 29}));
+}
+
+TEST(Pnm, MalformedFilesAreRefusedWithAReason) {
+  TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"P5 3 2\n", "bad PGM/PPM header"},
+      {"P5 3 2 255", "bad PGM/PPM header"},
+      {"P5 0 2 255\n", "image of 0x2 is not 1..8192 per side"},
+      {"P5 20000 20000 255\nabc", "image of 20000x20000 is not 1..8192 per side"},
+      {"P5 99999999999 2 255\n", "bad PGM/PPM header"},
+      {"P5 3 2 0\n", "bad PGM/PPM maxval 0 (must be 1..65535)"},
+      {"P5 3 2 70000\n", "bad PGM/PPM maxval 70000 (must be 1..65535)"},
+      {"P5 3 2 255\nabc", "truncated PGM/PPM raster (3 of 6 bytes)"},
+      {"P6 2 2 255\nabc", "truncated PGM/PPM raster (3 of 12 bytes)"},
+      {"P5 2 1 100\n\x65\x01", "bad PGM/PPM sample (beyond maxval or not a number)"},
+      {"P2 2 1 255\n1 x", "bad PGM/PPM sample (beyond maxval or not a number)"},
+      {"P4 8 1\n\xff", "unsupported PNM type P4 (only P2, P3, P5 and P6)"},
+  };
+  for (const auto& [text, reason] : cases) {
+    const std::string path = pnm_file(dir, "bad.pgm", text);
+    EXPECT_EQ(input_error_of([&] { open_source(path, {}); }), path + ": frame 0: " + reason) << text;
+  }
+}
+
+TEST(Pnm, PpmGivesExactlyThePngPathsGray) {
+  // Our PPM decoder and OpenCV's cvtColor (used for PNG) must agree on every pixel of a random image.
+  TempDir dir;
+  cv::Mat colour(17, 23, CV_8UC3);
+  cv::randu(colour, cv::Scalar::all(0), cv::Scalar::all(256));
+  write_image(dir.file("r.ppm"), colour);
+  write_image(dir.file("r.png"), colour);
+  const auto ppm = read_all(*open_source(dir.file("r.ppm"), {}));
+  const auto png = read_all(*open_source(dir.file("r.png"), {}));
+  ASSERT_EQ(ppm.size(), 1U);
+  ASSERT_EQ(png.size(), 1U);
+  EXPECT_EQ(ppm[0], png[0]);
+}
+
+TEST(Png, HugeOrCorruptHeadersAreRefusedBeforeDecoding) {
+  TempDir dir;
+  write_image(dir.file("ok.png"), gray_frame({4, 4}, 0));
+  const test::Bytes good = test::read_file(dir.file("ok.png"));
+  ASSERT_GT(good.size(), 33U);
+  test::Bytes huge = good;
+  huge[16] = 0;  // IHDR width (big-endian at bytes 16..19) := 0x00010004 = 65540
+  huge[17] = 1;
+  test::write_file(dir.file("huge.png"), huge);
+  // The CRC no longer matches, which is caught first; a header with a fixed CRC would hit the size check.
+  EXPECT_EQ(input_error_of([&] { open_source(dir.file("huge.png"), {}); }),
+            dir.file("huge.png") + ": frame 0: corrupt PNG (chunk CRC mismatch)");
+  test::Bytes flipped = good;
+  flipped[good.size() / 2] ^= 0x40;
+  test::write_file(dir.file("flip.png"), flipped);
+  EXPECT_NE(input_error_of([&] { open_source(dir.file("flip.png"), {}); }).find(": frame 0: "), std::string::npos);
+}
+
+TEST(ImageProperty, RandomCorruptionGivesFramesOrAnInputError) {
+  TempDir dir;
+  write_image(dir.file("g.png"), gray_frame({12, 9}, 3));
+  write_image(dir.file("g.pgm"), gray_frame({12, 9}, 3));
+  write_image(dir.file("c.ppm"), cv::Mat(9, 12, CV_8UC3, cv::Scalar(1, 2, 3)));
+  std::mt19937 rng(601);
+  int ok = 0;
+  int errors = 0;
+  for (const char* name : {"g.png", "g.pgm", "c.ppm"}) {
+    const test::Bytes original = test::read_file(dir.file(name));
+    const std::string path = dir.file(std::string("fuzz_") + name);
+    for (int trial = 0; trial < 150; ++trial) {
+      test::Bytes bytes = original;
+      const int edits = 1 + static_cast<int>(rng() % 4);
+      for (int e = 0; e < edits; ++e) {
+        switch (rng() % 3) {
+          case 0: bytes[rng() % bytes.size()] = static_cast<std::uint8_t>(rng()); break;
+          case 1: bytes.resize(rng() % (bytes.size() + 1)); break;
+          default:
+            bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(rng() % (bytes.size() + 1)),
+                         static_cast<std::uint8_t>(rng()));
+        }
+        if (bytes.empty()) break;
+      }
+      test::write_file(path, bytes);
+      try {
+        auto source = open_source(path, {});
+        const auto frames = read_all(*source);
+        EXPECT_EQ(frames.size(), 1U);
+        ++ok;
+      } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0U) << e.what();
+        ++errors;
+      }
+    }
+  }
+  EXPECT_GT(ok, 10);
+  EXPECT_GT(errors, 100);
 }
 
 TEST(ImageSequence, EmptyFolderMissingPatternAndBadPattern) {
