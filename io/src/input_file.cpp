@@ -46,10 +46,12 @@ std::size_t InputFile::read(void* out, std::size_t count) {
 }
 
 std::size_t InputFile::read_into(std::vector<std::uint8_t>& out, std::size_t at, std::size_t count) {
-  constexpr std::size_t kStep = std::size_t{1} << 20;
+  // Pieces of 64 KB, then as large as what already arrived: a short file costs little memory, a long frame few
+  // reads, and the buffer never exceeds twice the bytes actually read.
+  constexpr std::size_t kFirstStep = std::size_t{1} << 16;
   std::size_t got = 0;
   while (got < count) {
-    const std::size_t want = std::min(count - got, kStep);
+    const std::size_t want = std::min(count - got, std::max(kFirstStep, got));
     if (out.size() < at + got + want) out.resize(at + got + want);
     const std::size_t n = read(out.data() + at + got, want);
     got += n;

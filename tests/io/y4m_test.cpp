@@ -206,7 +206,7 @@ TEST(Y4mReader, HugeDeclaredFrameWithoutDataDoesNotAllocateIt) {
   auto source = open_y4m(path);
   GrayImage image;
   EXPECT_EQ(input_error_of([&] { source->read(image); }), path + ": frame 0: truncated frame (3 of 201326592 bytes)");
-  EXPECT_LT(image.pixels.capacity(), std::size_t{2} << 20);  // grew only as far as the data went
+  EXPECT_LE(image.pixels.capacity(), std::size_t{1} << 16);  // grew only as far as the data went
 }
 
 struct Malformed {
@@ -293,7 +293,14 @@ TEST(Y4mReader, MissingFileAndFolder) {
 
 /// Runs the reader over `bytes` to the end; true if it ended cleanly, false on InputError. Anything else
 /// (another exception, a crash, a sanitizer report) fails the test.
-bool survives(const std::string& path, const Bytes& bytes, int* frames) {
+bool survives(const std::string& base, const Bytes& bytes, int* frames) {
+  // A new name every time: rewriting one file makes ext4 flush it to disk on close (auto_da_alloc), 1000x slower.
+  static int serial = 0;
+  const std::string path = base + "." + std::to_string(++serial);
+  struct Remove {
+    const std::string& path;
+    ~Remove() { std::remove(path.c_str()); }
+  } remove{path};
   write_file(path, bytes);
   *frames = 0;
   try {
@@ -323,7 +330,7 @@ TEST(Y4mProperty, RandomInputsGiveFramesOrAnInputError) {
   int clean = 0;
   int errors = 0;
   int with_frames = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
+  for (int trial = 0; trial < 5000; ++trial) {
     Bytes bytes;
     const int kind = static_cast<int>(rng() % 3);
     if (kind == 0) {  // pure noise
