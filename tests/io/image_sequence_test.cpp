@@ -230,7 +230,7 @@ TEST(ImageProperty, RandomCorruptionGivesFramesOrAnInputError) {
   int errors = 0;
   for (const char* name : {"g.png", "g.pgm", "c.ppm"}) {
     const test::Bytes original = test::read_file(dir.file(name));
-    const std::string base = dir.file(std::string("fuzz_") + name);
+    const std::string base = dir.file("fuzz");
     for (int trial = 0; trial < 150; ++trial) {
       test::Bytes bytes = original;
       const int edits = 1 + static_cast<int>(rng() % 4);
@@ -244,7 +244,7 @@ TEST(ImageProperty, RandomCorruptionGivesFramesOrAnInputError) {
         }
         if (bytes.empty()) break;
       }
-      const std::string path = base + std::to_string(trial);  // a new name: see survives() in y4m_test.cpp
+      const std::string path = base + std::to_string(trial) + "_" + name;  // a new name: see survives() in y4m_test.cpp
       test::write_file(path, bytes);
       try {
         auto source = open_source(path, {});
