@@ -20,6 +20,8 @@ inline constexpr int kMaxFrameSide = 8192;
 /// The detector for frames of one size. It keeps no heap memory of its own: the caller supplies
 /// a workspace of workspace_floats(size) floats (a static array on a microcontroller, a vector
 /// on a host) that must outlive the detector. step() allocates nothing and never throws.
+/// Its records are bit-identical to ReferenceDetector's (reference_detector.hpp); step() streams
+/// rows through small buffers and does not write the layer maps (see below).
 class Detector {
  public:
   /// Floats of workspace needed for frames of `size` (7 maps of width * height).
@@ -45,7 +47,9 @@ class Detector {
   /// Frames processed since construction or reset().
   [[nodiscard]] std::uint32_t frames() const { return frame_index_; }
 
-  // Layer maps of the last step, for visualisation (all zero before the first step).
+  // Layer maps of the last step, for visualisation (all zero before the first step). The first
+  // access after a step computes all of them from the kept frames with the reference layers, so
+  // these const accessors write the workspace: do not call them from two threads at once.
   [[nodiscard]] MapView p() const { return map(kP); }    ///< P_f = L_f - L_{f-1}
   [[nodiscard]] MapView i() const { return map(kI); }    ///< I_f, from P_{f-1}
   [[nodiscard]] MapView s() const { return map(kS); }    ///< S_f
@@ -55,14 +59,23 @@ class Detector {
  private:
   enum MapIndex : int { kLuma = 0, kP, kPPrev, kI, kS, kCe, kG, kMapCount };
 
-  [[nodiscard]] MapView map(int index) const { return MapView{maps_[index], size_}; }
-  [[nodiscard]] float* mut(int index) { return maps_[index]; }
+  [[nodiscard]] MapView map(int index) const {
+    if (!maps_current_) {
+      materialise_maps();
+    }
+    return MapView{maps_[index], size_};
+  }
+  // Fills the P..G maps for the last step (they double as step()'s scratch until then).
+  void materialise_maps() const;
 
   Params params_{};
   Size size_{};
   float* maps_[kMapCount] = {};
+  // L_{f-1}, L_{f-2}, L_{f-3} for the next step f, packed 8-bit planes inside the kLuma map.
+  std::uint8_t* luma_[3] = {};
   std::uint32_t frame_index_ = 0;
   int spike_run_ = 0;
+  mutable bool maps_current_ = true;
 };
 
 }  // namespace lgmd

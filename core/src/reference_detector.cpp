@@ -1,0 +1,174 @@
+// Float reference path of the LGMD network, one function per layer, in model.md's order (the lead's original
+// detector, kept verbatim as the yardstick for the fast path).
+#include "lgmd/core/reference_detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "inhibition_kernel.hpp"
+#include "lgmd/core/detector.hpp"
+#include "record_logic.hpp"
+#include "reference_layers.hpp"
+
+namespace lgmd {
+
+namespace detail {
+
+void reference_photoreceptor(const FrameView& frame, float* luma_prev, float* p, bool first) {
+  const int w = frame.size.width;
+  for (int y = 0; y < frame.size.height; ++y) {
+    const std::uint8_t* row = frame.data + static_cast<std::ptrdiff_t>(y) * frame.row_pitch;
+    float* prev = luma_prev + static_cast<std::ptrdiff_t>(y) * w;
+    float* out = p + static_cast<std::ptrdiff_t>(y) * w;
+    for (int x = 0; x < w; ++x) {
+      const float luma = row[static_cast<std::ptrdiff_t>(x) * frame.pixel_stride];
+      out[x] = first ? 0.0f : luma - prev[x];
+      prev[x] = luma;
+    }
+  }
+}
+
+void reference_inhibition(const float* p_prev, float* inh, Size size) {
+  const int w = size.width;
+  const int h = size.height;
+  for (int y = 0; y < h; ++y) {
+    const int j0 = std::max(-2, -y);
+    const int j1 = std::min(2, h - 1 - y);
+    for (int x = 0; x < w; ++x) {
+      const int i0 = std::max(-2, -x);
+      const int i1 = std::min(2, w - 1 - x);
+      float sum = 0.0f;
+      for (int j = j0; j <= j1; ++j) {
+        const float* row = p_prev + static_cast<std::ptrdiff_t>(y + j) * w + x;
+        for (int i = i0; i <= i1; ++i) {
+          sum += row[i] * kInhibition[j + 2][i + 2];
+        }
+      }
+      inh[static_cast<std::ptrdiff_t>(y) * w + x] = sum;
+    }
+  }
+}
+
+void reference_summation(const float* e, const float* inh, float* s, std::size_t cells, float w_i, SRule rule) {
+  for (std::size_t k = 0; k < cells; ++k) {
+    const float ek = e[k];
+    const float ik = inh[k];
+    if (ek * ik <= 0.0f) {
+      s[k] = ek;
+    } else if (rule == SRule::literal) {
+      s[k] = ek - w_i * ik;
+    } else {
+      const float magnitude = std::max(0.0f, std::fabs(ek) - w_i * std::fabs(ik));
+      s[k] = ek > 0.0f ? magnitude : -magnitude;
+    }
+  }
+}
+
+float reference_grouping_coefficient(const float* s, float* ce, Size size) {
+  const int w = size.width;
+  const int h = size.height;
+  float max_abs = 0.0f;
+  for (int y = 0; y < h; ++y) {
+    const int j0 = std::max(-1, -y);
+    const int j1 = std::min(1, h - 1 - y);
+    for (int x = 0; x < w; ++x) {
+      const int i0 = std::max(-1, -x);
+      const int i1 = std::min(1, w - 1 - x);
+      float sum = 0.0f;
+      for (int j = j0; j <= j1; ++j) {
+        const float* row = s + static_cast<std::ptrdiff_t>(y + j) * w + x;
+        for (int i = i0; i <= i1; ++i) {
+          sum += row[i];
+        }
+      }
+      const float value = sum * (1.0f / 9.0f);
+      ce[static_cast<std::ptrdiff_t>(y) * w + x] = value;
+      max_abs = std::max(max_abs, std::fabs(value));
+    }
+  }
+  return max_abs;
+}
+
+double reference_grouping(const float* s, const float* ce, float* g, std::size_t cells, float omega, float t_de) {
+  double k_sum = 0.0;
+  const float inv_omega = 1.0f / omega;
+  for (std::size_t k = 0; k < cells; ++k) {
+    const float gk = s[k] * ce[k] * inv_omega;
+    g[k] = gk;
+    if (gk >= t_de) {
+      k_sum += static_cast<double>(std::fabs(gk));
+    }
+  }
+  return k_sum;
+}
+
+double reference_mean_abs(const float* values, std::size_t cells) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < cells; ++k) {
+    sum += static_cast<double>(std::fabs(values[k]));
+  }
+  return sum / static_cast<double>(cells);
+}
+
+}  // namespace detail
+
+using detail::cells_of;
+
+std::size_t ReferenceDetector::workspace_floats(Size size) {
+  return kMapCount * cells_of(size);
+}
+
+Expected<ReferenceDetector> ReferenceDetector::create(Size size, const Params& params, std::span<float> workspace) {
+  if (size.width < kMinFrameSide || size.height < kMinFrameSide) {
+    return Error{"frame size", "must be at least 5 x 5"};
+  }
+  if (size.width > kMaxFrameSide || size.height > kMaxFrameSide) {
+    return Error{"frame size", "must be at most 8192 x 8192"};
+  }
+  if (Expected<bool> ok = validate(params); !ok) {
+    return ok.error();
+  }
+  if (workspace.size() < workspace_floats(size)) {
+    return Error{"workspace", "is smaller than ReferenceDetector::workspace_floats(size)"};
+  }
+  ReferenceDetector detector;
+  detector.params_ = params;
+  detector.size_ = size;
+  const std::size_t n = cells_of(size);
+  for (int m = 0; m < kMapCount; ++m) {
+    detector.maps_[m] = workspace.data() + static_cast<std::size_t>(m) * n;
+  }
+  detector.reset();
+  return detector;
+}
+
+void ReferenceDetector::reset() {
+  std::fill(maps_[0], maps_[0] + kMapCount * cells_of(size_), 0.0f);
+  frame_index_ = 0;
+  spike_run_ = 0;
+}
+
+Expected<Record> ReferenceDetector::step(const FrameView& frame) {
+  if (frame.data == nullptr) {
+    return Error{"frame", "has no pixel data"};
+  }
+  if (frame.size != size_) {
+    return Error{"frame", "size differs from the detector's"};
+  }
+  const std::size_t n = cells_of(size_);
+  // Delay lines: this frame's I and FFI read P_{f-1}, so keep last frame's P before replacing it.
+  std::swap(maps_[kP], maps_[kPPrev]);
+  detail::reference_photoreceptor(frame, maps_[kLuma], maps_[kP], frame_index_ == 0);
+  const double ffi = detail::reference_mean_abs(maps_[kPPrev], n);
+  detail::reference_inhibition(maps_[kPPrev], maps_[kI], size_);
+  // E_f = P_f (step 2), so P is passed as E.
+  detail::reference_summation(maps_[kP], maps_[kI], maps_[kS], n, static_cast<float>(params_.W_I), params_.s_rule);
+  const float max_ce = detail::reference_grouping_coefficient(maps_[kS], maps_[kCe], size_);
+  const double k = detail::reference_grouping(maps_[kS], maps_[kCe], maps_[kG], n, detail::omega_of(max_ce, params_),
+                                              static_cast<float>(params_.T_de));
+  Record record = detail::finish_record(frame_index_, k, ffi, params_, n, spike_run_);
+  ++frame_index_;
+  return record;
+}
+
+}  // namespace lgmd

@@ -1,0 +1,197 @@
+// The fast Detector against the plain ReferenceDetector: on random and structured frame sequences at several
+// sizes, every record must be identical (the fast path does the same float operations per cell in the same
+// order, and sums K only where that is exact), and so must the layer maps.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "lgmd/core/detector.hpp"
+#include "lgmd/core/reference_detector.hpp"
+
+namespace lgmd {
+namespace {
+
+using Frames = std::vector<std::vector<std::uint8_t>>;
+
+// Uniform noise: every layer busy, many cells past T_de.
+Frames noise(Size size, int count, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  Frames frames(count, std::vector<std::uint8_t>(static_cast<std::size_t>(size.width * size.height)));
+  for (auto& f : frames) {
+    for (auto& px : f) px = static_cast<std::uint8_t>(rng());
+  }
+  return frames;
+}
+
+// A dark square growing on a bright background (a looming object), with mild noise.
+Frames looming(Size size, int count, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  Frames frames;
+  for (int f = 0; f < count; ++f) {
+    std::vector<std::uint8_t> frame(static_cast<std::size_t>(size.width * size.height));
+    const double half = 1.0 + 0.5 * f * std::min(size.width, size.height) / count;
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) {
+        const bool inside = std::fabs(x - size.width / 2.0) < half && std::fabs(y - size.height / 2.0) < half;
+        frame[static_cast<std::size_t>(y * size.width + x)] =
+            static_cast<std::uint8_t>((inside ? 30 : 200) + static_cast<int>(rng() % 5));
+      }
+    }
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+// Full-frame flashes (FFI alarms) and edges touching every border, then a still frame.
+Frames flashes(Size size, int count) {
+  Frames frames;
+  for (int f = 0; f < count; ++f) {
+    std::vector<std::uint8_t> frame(static_cast<std::size_t>(size.width * size.height));
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) {
+        const int stripes = ((x + f) / 3 + y / 2) % 2 == 0 ? 255 : 0;
+        frame[static_cast<std::size_t>(y * size.width + x)] =
+            static_cast<std::uint8_t>(f % 4 == 3 ? 255 - stripes : stripes);
+      }
+    }
+    frames.push_back(std::move(frame));
+  }
+  frames.push_back(frames.back());
+  return frames;
+}
+
+void expect_same_maps(MapView fast, MapView ref, const char* name, int frame) {
+  ASSERT_EQ(fast.cells(), ref.cells());
+  for (std::size_t k = 0; k < ref.cells(); ++k) {
+    ASSERT_EQ(fast.data[k], ref.data[k]) << name << " of frame " << frame << " at cell " << k;
+  }
+}
+
+// Runs both detectors over `frames`; records must be equal bit for bit. Maps are compared every `map_every` frames.
+void expect_same(Size size, const Frames& frames, const Params& params, int map_every = 1) {
+  std::vector<float> fast_ws(Detector::workspace_floats(size));
+  std::vector<float> ref_ws(ReferenceDetector::workspace_floats(size));
+  Expected<Detector> fast = Detector::create(size, params, fast_ws);
+  Expected<ReferenceDetector> ref = ReferenceDetector::create(size, params, ref_ws);
+  ASSERT_TRUE(fast && ref);
+  int f = 0;
+  int spikes = 0;
+  for (const auto& pixels : frames) {
+    const FrameView view = FrameView::gray(pixels.data(), size);
+    const Record a = *fast->step(view);
+    const Record b = *ref->step(view);
+    // Bound: exact equality (0 ulp) of K, kappa and ffi, and identical flags and command.
+    ASSERT_EQ(a.K, b.K) << size.width << "x" << size.height << " frame " << f;
+    ASSERT_EQ(a.kappa, b.kappa) << "frame " << f;
+    ASSERT_EQ(a.ffi, b.ffi) << "frame " << f;
+    ASSERT_EQ(a, b) << "frame " << f;
+    spikes += a.spike ? 1 : 0;
+    if (f % map_every == 0) {
+      expect_same_maps(fast->p(), ref->p(), "P", f);
+      expect_same_maps(fast->i(), ref->i(), "I", f);
+      expect_same_maps(fast->s(), ref->s(), "S", f);
+      expect_same_maps(fast->ce(), ref->ce(), "Ce", f);
+      expect_same_maps(fast->g(), ref->g(), "G", f);
+    }
+    ++f;
+  }
+  testing::Test::RecordProperty("spikes", spikes);
+}
+
+const Size kSizes[] = {{5, 5}, {6, 5}, {5, 9}, {7, 11}, {17, 13}, {33, 8}, {99, 72}, {100, 7}, {161, 121}};
+
+TEST(FastPath, NoiseMatchesReferenceAtManySizes) {
+  std::uint32_t seed = 1;
+  for (const Size size : kSizes) {
+    SCOPED_TRACE(testing::Message() << size.width << "x" << size.height);
+    expect_same(size, noise(size, 8, seed++), Params{});
+  }
+}
+
+TEST(FastPath, StructuredSequencesMatchReference) {
+  for (const Size size : kSizes) {
+    SCOPED_TRACE(testing::Message() << size.width << "x" << size.height);
+    expect_same(size, looming(size, 12, 7), Params{});
+    expect_same(size, flashes(size, 9), Params{});
+  }
+}
+
+TEST(FastPath, RectifiedRuleAndOtherParametersMatchReference) {
+  Params rectified;
+  rectified.s_rule = SRule::rectified;
+  Params low_threshold;  // T_de = 0: every non-negative G counts, K is summed in cell order
+  low_threshold.T_de = 0.0;
+  low_threshold.W_I = 2.5;
+  Params odd;
+  odd.T_de = 37.3;
+  odd.C_w = 0.7;
+  odd.W_I = 0.3;
+  for (const Params& params : {rectified, low_threshold, odd}) {
+    expect_same({99, 72}, noise({99, 72}, 6, 3), params);
+    expect_same({99, 72}, looming({99, 72}, 10, 4), params);
+    expect_same({13, 7}, noise({13, 7}, 6, 5), params);
+  }
+}
+
+TEST(FastPath, FullSizeFramesMatchReference) {
+  expect_same({640, 480}, noise({640, 480}, 4, 9), Params{}, 3);
+  expect_same({640, 480}, looming({640, 480}, 5, 10), Params{}, 4);
+}
+
+TEST(FastPath, StridedYuyvViewsMatchReference) {
+  const Size size{21, 10};
+  std::mt19937 rng(12);
+  std::vector<float> fast_ws(Detector::workspace_floats(size));
+  std::vector<float> ref_ws(ReferenceDetector::workspace_floats(size));
+  Detector fast = *Detector::create(size, Params{}, fast_ws);
+  ReferenceDetector ref = *ReferenceDetector::create(size, Params{}, ref_ws);
+  std::vector<std::uint8_t> yuyv(static_cast<std::size_t>(2 * size.width + 6) * size.height);
+  for (int f = 0; f < 6; ++f) {
+    for (auto& b : yuyv) b = static_cast<std::uint8_t>(rng());
+    const FrameView view = FrameView::yuyv_luma(yuyv.data(), size, 2 * size.width + 6);
+    ASSERT_EQ(*fast.step(view), *ref.step(view)) << "frame " << f;
+  }
+}
+
+TEST(FastPath, ResetAndLiveParameterChangesMatchReference) {
+  const Size size{31, 17};
+  const Frames frames = looming(size, 10, 21);
+  std::vector<float> fast_ws(Detector::workspace_floats(size));
+  std::vector<float> ref_ws(ReferenceDetector::workspace_floats(size));
+  Detector fast = *Detector::create(size, Params{}, fast_ws);
+  ReferenceDetector ref = *ReferenceDetector::create(size, Params{}, ref_ws);
+  for (int f = 0; f < 10; ++f) {
+    const FrameView view = FrameView::gray(frames[static_cast<std::size_t>(f)].data(), size);
+    ASSERT_EQ(*fast.step(view), *ref.step(view));
+  }
+  fast.reset();
+  ref.reset();
+  for (std::size_t k = 0; k < fast.g().cells(); ++k) ASSERT_EQ(fast.g().data[k], 0.0f);
+  for (int f = 0; f < 10; ++f) {
+    const FrameView view = FrameView::gray(frames[static_cast<std::size_t>(9 - f)].data(), size);
+    ASSERT_EQ(*fast.step(view), *ref.step(view));
+  }
+}
+
+TEST(FastPath, MapsKeepTheParametersOfTheirStep) {
+  const Size size{15, 12};
+  const Frames frames = noise(size, 3, 5);
+  std::vector<float> a_ws(Detector::workspace_floats(size));
+  std::vector<float> b_ws(Detector::workspace_floats(size));
+  Detector a = *Detector::create(size, Params{}, a_ws);
+  Detector b = *Detector::create(size, Params{}, b_ws);
+  for (const auto& px : frames) {
+    (void)a.step(FrameView::gray(px.data(), size));
+    (void)b.step(FrameView::gray(px.data(), size));
+  }
+  Params changed;
+  changed.W_I = 3.0;
+  ASSERT_TRUE(a.set_params(changed));  // before the maps were read
+  expect_same_maps(a.s(), b.s(), "S after set_params", 2);
+}
+
+}  // namespace
+}  // namespace lgmd
