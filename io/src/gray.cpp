@@ -27,8 +27,11 @@ bool to_gray(const cv::Mat& image, GrayImage& out) {
 
 void quiet_opencv_log() {
   static const bool done = [] {
-    if (std::getenv("OPENCV_LOG_LEVEL") == nullptr)
+    if (std::getenv("OPENCV_LOG_LEVEL") == nullptr) {
       cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    }
+    // OpenCV's FFmpeg backend reads this when it first opens a video: -8 is AV_LOG_QUIET.
+    if (std::getenv("OPENCV_FFMPEG_DEBUG") == nullptr) ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);
     return true;
   }();
   (void)done;

@@ -86,6 +86,7 @@ class VideoSource final : public FrameSource {
 }  // namespace
 
 std::unique_ptr<FrameSource> open_video(const std::string& path, bool v4l2_device) {
+  quiet_opencv_log();  // before any cv::VideoCapture exists: the FFmpeg backend reads its log level once
   return std::make_unique<VideoSource>(path, v4l2_device);
 }
 
