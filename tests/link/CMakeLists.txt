@@ -6,3 +6,17 @@ lgmd_add_test(link_tests
 if(LGMD_HOST_TOOLS)
   lgmd_add_test(link_host_tests SOURCES serial_test.cpp LIBS lgmd_link_host util)
 endif()
+
+if(LGMD_HOST_TOOLS AND TARGET lgmd_io)
+  # Runs the real lgmd binary (detect --serial into listen --serial over pseudo-terminals).
+  lgmd_add_test(link_cli_tests SOURCES cli_test.cpp LIBS lgmd_link_host util)
+  add_dependencies(link_cli_tests lgmd)
+endif()
+
+# The libFuzzer target of the decoders, built with clang by fuzz/run.sh and run for 20 s.
+# Skipped in sanitizer builds: the fuzz build has ASan + UBSan of its own.
+find_program(LGMD_CLANGXX clang++)
+if(LGMD_CLANGXX AND NOT LGMD_SANITIZE)
+  add_test(NAME link_fuzz_decoder COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run.sh ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20)
+  set_tests_properties(link_fuzz_decoder PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,388 @@
+// End to end through the real lgmd binary: detect --serial into listen --serial over two
+// pseudo-terminal pairs joined like a null-modem cable, files and stdin, and error messages.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <pty.h>
+#include <spawn.h>
+#include <sys/ioctl.h>
+#include <sys/wait.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "lgmd/link/mavlink.hpp"
+#include "lgmd/link/udp.hpp"
+
+extern char** environ;
+
+namespace {
+
+const std::string kLgmd = std::string(LGMD_BINARY_DIR) + "/bin/lgmd";
+const std::string kDir = std::string(LGMD_BINARY_DIR) + "/link_cli_test";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A dark square looming on a light background (size growing 12 % a frame after frame 40):
+// spikes and a collision near the end.
+std::string make_clip() {
+  const std::string path = kDir + "/loom.y4m";
+  std::ofstream out(path, std::ios::binary);
+  const int w = 99;
+  const int h = 72;
+  out << "YUV4MPEG2 W" << w << " H" << h << " F30:1 Ip A1:1 Cmono\n";
+  for (int f = 0; f < 90; ++f) {
+    out << "FRAME\n";
+    const int half = static_cast<int>(3.0 * std::pow(1.12, std::max(0, f - 40)));
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const bool inside = std::abs(x - w / 2) <= half && std::abs(y - h / 2) <= half;
+        out.put(static_cast<char>(inside ? 20 : 200));
+      }
+    }
+  }
+  return path;
+}
+
+// Whether any CSV record has column `column` (0 = frame) equal to 1.
+bool any_flag(const std::string& csv, int column) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::istringstream cells(line);
+    std::string cell;
+    for (int i = 0; i <= column && std::getline(cells, cell, ','); ++i) {
+    }
+    if (cell == "1" || cell == "true") {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Runs `program` with `args`; stdin, stdout and stderr from/to the given files ("" = inherit).
+pid_t spawn_program(const std::string& program, const std::vector<std::string>& args, const std::string& in,
+                    const std::string& out, const std::string& err) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!in.empty()) {
+    posix_spawn_file_actions_addopen(&actions, 0, in.c_str(), O_RDONLY, 0);
+  }
+  if (!out.empty()) {
+    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  }
+  if (!err.empty()) {
+    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  }
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(program.c_str()));
+  for (const std::string& a : args) {
+    argv.push_back(const_cast<char*>(a.c_str()));
+  }
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+pid_t spawn(const std::vector<std::string>& args, const std::string& in, const std::string& out,
+            const std::string& err) {
+  return spawn_program(kLgmd, args, in, out, err);
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int run(const std::vector<std::string>& args, const std::string& in, const std::string& out, const std::string& err) {
+  return wait_for(spawn(args, in, out, err));
+}
+
+class LinkCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string cmd = "mkdir -p '" + kDir + "'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    clip_ = make_clip();
+    ASSERT_EQ(run({"detect", clip_, "-q"}, "", kDir + "/ref.csv", ""), 0);
+    ASSERT_EQ(run({"detect", clip_, "-q", "--format", "jsonl"}, "", kDir + "/ref.jsonl", ""), 0);
+    reference_ = slurp(kDir + "/ref.csv");
+    ASSERT_TRUE(any_flag(reference_, 5)) << "the clip should make the detector see a collision";
+  }
+  std::string clip_;
+  std::string reference_;
+};
+
+struct PtyPair {
+  int master = -1;
+  int slave = -1;
+  std::string name;
+  PtyPair() {
+    char path[256] = {};
+    termios raw{};
+    ::cfmakeraw(&raw);
+    if (::openpty(&master, &slave, path, &raw, nullptr) == 0) {
+      name = path;
+      // Children must not inherit the masters: a child holding one would keep the line up.
+      ::fcntl(master, F_SETFD, FD_CLOEXEC);
+      ::fcntl(slave, F_SETFD, FD_CLOEXEC);
+    }
+  }
+  ~PtyPair() {
+    if (master >= 0) {
+      ::close(master);
+    }
+    ::close(slave);
+  }
+};
+
+TEST_F(LinkCli, DetectIntoListenThroughPseudoTerminalsReproducesDetect) {
+  PtyPair a;  // detect writes to a.name
+  PtyPair b;  // listen reads b.name
+  ASSERT_FALSE(a.name.empty());
+  ASSERT_FALSE(b.name.empty());
+  const pid_t listen =
+      spawn({"listen", "--serial", b.name, "--baud", "115200"}, "", kDir + "/pty.csv", kDir + "/pty.err");
+  const pid_t detect = spawn({"detect", clip_, "-q", "--serial", a.name, "--baud", "115200", "-o", "/dev/null"}, "", "",
+                             kDir + "/detect.err");
+  // The null-modem cable: every byte from a's master goes to b's master.
+  std::size_t relayed = 0;
+  bool detect_done = false;
+  int detect_status = -1;
+  for (;;) {
+    pollfd p{a.master, POLLIN, 0};
+    const int ready = ::poll(&p, 1, 200);
+    if (ready > 0 && (p.revents & POLLIN) != 0) {
+      std::uint8_t buf[1024];
+      const ssize_t n = ::read(a.master, buf, sizeof buf);
+      ASSERT_GT(n, 0);
+      ASSERT_EQ(::write(b.master, buf, static_cast<std::size_t>(n)), n);
+      relayed += static_cast<std::size_t>(n);
+      continue;
+    }
+    if (detect_done) {
+      break;  // detect has exited and 200 ms passed without a byte
+    }
+    int status = 0;
+    if (::waitpid(detect, &status, WNOHANG) == detect) {
+      detect_done = true;
+      detect_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+  }
+  // Let listen drain its input queue, then hang up the cable so it reaches the end.
+  for (int i = 0; i < 100; ++i) {
+    int queued = 0;
+    ::ioctl(b.slave, FIONREAD, &queued);
+    if (queued == 0) {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ::close(b.master);
+  b.master = -1;
+  EXPECT_EQ(detect_status, 0) << slurp(kDir + "/detect.err");
+  EXPECT_EQ(wait_for(listen), 0) << slurp(kDir + "/pty.err");
+  // 90 results of 38 bytes and 25-byte status frames (start, end, one per second if it was slow).
+  EXPECT_GE(relayed, 90U * 38U + 2U * 25U);
+  EXPECT_EQ((relayed - 90U * 38U) % 25U, 0U);
+  EXPECT_EQ(slurp(kDir + "/pty.csv"), reference_);
+  const std::string err = slurp(kDir + "/pty.err");
+  EXPECT_NE(err.find("lgmd listen: 90 records, "), std::string::npos) << err;
+  EXPECT_NE(err.find(" status frames (last: stopped, 90 frames, "), std::string::npos) << err;
+  EXPECT_NE(err.find("; 0 lost frames, 0 garbage bytes, 0 bad CRC, 0 bad length, 0 bad version, 0 unknown id, "
+                     "0 bad payload, 0 truncated"),
+            std::string::npos)
+      << err;
+}
+
+TEST_F(LinkCli, FileAndStdinStreamsWithGarbageReproduceDetect) {
+  const std::string frames = kDir + "/frames.bin";
+  ASSERT_EQ(run({"detect", clip_, "-q", "--serial", frames, "-o", "/dev/null"}, "", "", ""), 0);
+  ASSERT_EQ(run({"listen", "--serial", frames}, "", kDir + "/file.csv", kDir + "/file.err"), 0);
+  EXPECT_EQ(slurp(kDir + "/file.csv"), reference_);
+  ASSERT_EQ(run({"listen", "--serial", "-", "--format", "jsonl"}, frames, kDir + "/stdin.jsonl", ""), 0);
+  EXPECT_EQ(slurp(kDir + "/stdin.jsonl"), slurp(kDir + "/ref.jsonl"));
+  // Noise on the line: garbage in front, one frame corrupted, a frame cut out, a cut tail.
+  std::string bytes = slurp(frames);
+  ASSERT_GE(bytes.size(), 90U * 38U + 2U * 25U);
+  ASSERT_EQ(bytes.substr(25 + 10 * 38, 3), "\xA5\x5A\x01") << "a 1 s status frame came early; rerun";
+  std::string noisy = std::string("\x00\x13\xA5\x5A\x07", 5) + bytes.substr(0, 25 + 10 * 38);
+  std::string corrupt = bytes.substr(25 + 10 * 38, 38);
+  corrupt[20] = static_cast<char>(corrupt[20] ^ 1);
+  noisy += corrupt + bytes.substr(25 + 12 * 38, 38 * 70) + bytes.substr(25 + 82 * 38, 20);
+  {
+    std::ofstream out(kDir + "/noisy.bin", std::ios::binary);
+    out << noisy;
+  }
+  ASSERT_EQ(run({"listen", "--serial", kDir + "/noisy.bin"}, "", kDir + "/noisy.csv", kDir + "/noisy.err"), 0);
+  // Records 0-9 and 12-81 survive; 10 (corrupt) and 11 (cut) are lost, 82 is truncated.
+  std::istringstream ref(reference_);
+  std::string line;
+  std::string expected;
+  for (int i = -1; std::getline(ref, line); ++i) {
+    if (i < 10 || (i >= 12 && i < 82)) {
+      expected += line + "\n";
+    }
+  }
+  EXPECT_EQ(slurp(kDir + "/noisy.csv"), expected);
+  const std::string err = slurp(kDir + "/noisy.err");
+  EXPECT_NE(err.find("lgmd listen: 80 records, 1 status frames"), std::string::npos) << err;
+  EXPECT_NE(err.find("2 lost frames"), std::string::npos) << err;
+  EXPECT_NE(err.find("1 bad CRC"), std::string::npos) << err;
+  EXPECT_NE(err.find("1 truncated"), std::string::npos) << err;
+}
+
+TEST_F(LinkCli, BadDevicesAndAddressesGiveOneLineErrors) {
+  EXPECT_EQ(run({"listen", "--serial", "/dev/ttyLGMD-missing"}, "", "/dev/null", kDir + "/e1"), 1);
+  EXPECT_EQ(slurp(kDir + "/e1"), "lgmd: error: /dev/ttyLGMD-missing: no such device or file\n");
+  EXPECT_EQ(run({"detect", clip_, "-q", "--serial", "/dev/null"}, "", "/dev/null", kDir + "/e2"), 1);
+  EXPECT_EQ(slurp(kDir + "/e2"), "lgmd: error: /dev/null: not a serial port (a tty was expected)\n");
+  PtyPair a;
+  EXPECT_EQ(run({"detect", clip_, "-q", "--serial", a.name, "--baud", "1234"}, "", "/dev/null", kDir + "/e3"), 1);
+  EXPECT_NE(slurp(kDir + "/e3").find(": unsupported baud rate 1234 (use one of 9600, "), std::string::npos);
+  EXPECT_EQ(run({"detect", clip_, "-q", "--mavlink", "udp:127.0.0.1"}, "", "/dev/null", kDir + "/e4"), 1);
+  EXPECT_EQ(slurp(kDir + "/e4"), "lgmd: error: 'udp:127.0.0.1': expected udp:HOST:PORT, e.g. udp:127.0.0.1:14550\n");
+}
+
+// node-mavlink, installed by script/setup.d/link-node-mavlink. Missing is a failure in CI.
+const std::string kNodeDir = std::string(LGMD_SOURCE_DIR) + "/tests/link/node";
+
+bool have_node_mavlink() {
+  return std::ifstream(kNodeDir + "/node_modules/node-mavlink/package.json").good() &&
+         std::system("node --version >/dev/null 2>&1") == 0;
+}
+
+#define REQUIRE_NODE_MAVLINK()                                                         \
+  do {                                                                                 \
+    if (!have_node_mavlink()) {                                                        \
+      if (std::getenv("CI") != nullptr) {                                              \
+        FAIL() << "node-mavlink missing: run script/setup.d/link-node-mavlink";        \
+      }                                                                                \
+      GTEST_SKIP() << "node-mavlink not installed (script/setup.d/link-node-mavlink)"; \
+    }                                                                                  \
+  } while (false)
+
+std::string exact(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Every message our encoder writes, with edge values, checked field by field by node-mavlink.
+TEST(NodeMavlink, ParsesEveryMessageOfTheEncoderWithoutCrcErrors) {
+  REQUIRE_NODE_MAVLINK();
+  ASSERT_EQ(std::system(("mkdir -p '" + kDir + "'").c_str()), 0);
+  namespace mav = lgmd::link::mavlink;
+  std::ofstream bin(kDir + "/mavlink.bin", std::ios::binary);
+  std::ofstream expected(kDir + "/mavlink.jsonl");
+  std::uint8_t out[mav::kMaxOwnPacket];
+  const std::uint8_t system_id = 42;
+  const std::uint8_t component_id = mav::kComponentOnboardComputer;
+  mav::Encoder encoder(system_id, component_id);
+  auto emit = [&](std::size_t n, std::uint32_t msgid, std::uint8_t seq, const std::string& fields) {
+    ASSERT_GT(n, 0U);
+    bin.write(reinterpret_cast<const char*>(out), static_cast<std::streamsize>(n));
+    expected << "{\"msgid\":" << msgid << ",\"seq\":" << int{seq} << ",\"sys\":" << int{system_id}
+             << ",\"comp\":" << int{component_id} << ",\"fields\":{" << fields << "}}\n";
+  };
+  const char* names[] = {"LGMD", "FFI", "0123456789", "A"};
+  const float values[] = {0.0F, -0.0F, 35.5F, 1e-30F, -3.4e38F, 100.0F, 0.1F};
+  for (int i = 0; i < 300; ++i) {  // past 255: the sequence number wraps
+    const auto seq = encoder.next_seq();
+    const auto t = static_cast<std::uint32_t>(i * 33);
+    switch (i % 4) {
+      case 0:
+        emit(encoder.heartbeat(out), 0, seq,
+             "\"type\":18,\"autopilot\":8,\"baseMode\":0,\"customMode\":0,\"systemStatus\":4,"
+             "\"mavlinkVersion\":3");
+        break;
+      case 1: {
+        const float v = values[i % 7];
+        const char* name = names[i % 4 == 1 ? (i / 4) % 4 : 0];
+        emit(encoder.named_value_float(t, name, v, out), 251, seq,
+             "\"timeBootMs\":" + std::to_string(t) + ",\"value\":" + exact(v) + ",\"name\":\"" + name + "\"");
+        break;
+      }
+      case 2: {
+        const float x = values[i % 7];
+        const float y = values[(i + 1) % 7];
+        const float z = values[(i + 2) % 7];
+        emit(encoder.debug_vect(std::uint64_t{t} * 1000U, "LGMD", x, y, z, out), 250, seq,
+             "\"x\":" + exact(x) + ",\"y\":" + exact(y) + ",\"z\":" + exact(z) + ",\"name\":\"LGMD\"");
+        break;
+      }
+      default: {
+        mav::DistanceSensor d;
+        d.time_boot_ms = t;
+        d.min_distance = 10;
+        d.max_distance = 400;
+        d.current_distance = static_cast<std::uint16_t>(i);
+        d.covariance = static_cast<std::uint8_t>(i % 2 == 0 ? 255 : 0);
+        emit(encoder.distance_sensor(d, out), 132, seq,
+             "\"timeBootMs\":" + std::to_string(t) + ",\"minDistance\":10,\"maxDistance\":400," +
+                 "\"currentDistance\":" + std::to_string(i) + ",\"type\":4,\"id\":0,\"orientation\":0," +
+                 "\"covariance\":" + std::to_string(d.covariance));
+        break;
+      }
+    }
+  }
+  bin.close();
+  expected.close();
+  const int status =
+      wait_for(spawn_program("node", {kNodeDir + "/check.cjs", "file", kDir + "/mavlink.bin", kDir + "/mavlink.jsonl"},
+                             "", kDir + "/node-file.out", kDir + "/node-file.err"));
+  EXPECT_EQ(status, 0) << slurp(kDir + "/node-file.err");
+  EXPECT_EQ(slurp(kDir + "/node-file.out"),
+            "node-mavlink: 300 packets (file), 0 CRC errors, 0 unknown, 0 mismatches\n");
+}
+
+// lgmd detect --mavlink to a UDP socket node-mavlink listens on.
+TEST_F(LinkCli, NodeMavlinkDecodesTheUdpStreamOfDetect) {
+  REQUIRE_NODE_MAVLINK();
+  const std::string out = kDir + "/node-udp.out";
+  std::remove(out.c_str());
+  const pid_t node = spawn_program("node", {kNodeDir + "/check.cjs", "udp", kDir + "/ref.csv", "3", "191"}, "", out,
+                                   kDir + "/node-udp.err");
+  std::string port;
+  for (int i = 0; i < 200 && port.empty(); ++i) {  // node prints "port N" once it is bound
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    const std::string text = slurp(out);
+    if (text.find('\n') != std::string::npos) {
+      port = text.substr(5, text.find('\n') - 5);
+    }
+  }
+  ASSERT_FALSE(port.empty()) << slurp(kDir + "/node-udp.err");
+  const std::string address = "udp:127.0.0.1:" + port;
+  EXPECT_EQ(run({"detect", clip_, "-q", "--mavlink", address, "--mavlink-sysid", "3", "-o", "/dev/null"}, "", "",
+                kDir + "/detect-udp.err"),
+            0)
+      << slurp(kDir + "/detect-udp.err");
+  lgmd::link::UdpSender end(address);
+  const std::uint8_t text[] = {'E', 'N', 'D'};
+  end.send(text);
+  EXPECT_EQ(wait_for(node), 0) << slurp(kDir + "/node-udp.err");
+  EXPECT_NE(slurp(out).find(" CRC errors"), std::string::npos);
+  EXPECT_NE(slurp(out).find("(udp, 90 datagrams, "), std::string::npos) << slurp(out);
+  EXPECT_NE(slurp(out).find(", 0 CRC errors, 0 unknown, 0 mismatches"), std::string::npos) << slurp(out);
+}
+
+}  // namespace
