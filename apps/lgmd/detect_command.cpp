@@ -29,6 +29,7 @@ struct DetectOptions {
   std::string format = "csv";
   std::string output = "-";
   bool quiet = false;
+  bool integer = false;
 };
 
 // What the stderr summary reports.
@@ -92,12 +93,15 @@ void run(const DetectOptions& o) {
   const Stopwatch clock;
   std::optional<std::string> input_error;
   try {
-    io::run_detector(*source, params, [&](const Record& r) {
-      writer.write(r);
-      link.write(r);
-      tally.add(r);
-      progress.update(tally.frames);
-    });
+    io::run_detector(
+        *source, params,
+        [&](const Record& r) {
+          writer.write(r);
+          link.write(r);
+          tally.add(r);
+          progress.update(tally.frames);
+        },
+        o.integer ? io::DetectorPath::integer : io::DetectorPath::float_reference);
   } catch (const io::InputError& e) {
     input_error = e.what();  // the records so far are kept, then the error is reported
   }
@@ -128,6 +132,8 @@ void add_detect_command(CLI::App& app) {
       ->check(CLI::IsMember({"csv", "jsonl"}))
       ->capture_default_str();
   cmd->add_option("-o,--output", options->output, "Write records to FILE instead of stdout")->type_name("FILE");
+  cmd->add_flag("--integer", options->integer,
+                "Run the fixed-point path the firmware runs (records equal the Cortex-M4's byte for byte)");
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary on stderr");
   cmd->footer(
       "Records: frame,K,kappa,ffi,spike,collision,ffi_alarm,command (spec/model.md).\n"

@@ -3,32 +3,49 @@
 #include <string>
 #include <vector>
 
+#include "lgmd/core/integer_detector.hpp"
+
 namespace lgmd::io {
 
-std::int64_t run_detector(FrameSource& source, const Params& params,
-                          const std::function<void(const Record&)>& on_record) {
+namespace {
+
+[[noreturn]] void fail(const std::string& prefix, const Error& error) {
+  char reason[160];
+  format_error(error, reason, sizeof reason);
+  throw InputError(prefix + reason);
+}
+
+// The loop for either detector: they share create/step, differing only in their workspace's type.
+template <typename DetectorT, typename Word, std::size_t (*kWords)(Size)>
+std::int64_t run(FrameSource& source, const Params& params, const std::function<void(const Record&)>& on_record) {
   const SourceInfo& info = source.info();
-  std::vector<float> workspace(Detector::workspace_floats(info.size));
-  Expected<Detector> made = Detector::create(info.size, params, workspace);
+  std::vector<Word> workspace(kWords(info.size));
+  Expected<DetectorT> made = DetectorT::create(info.size, params, workspace);
   if (!made) {
-    char reason[160];
-    format_error(made.error(), reason, sizeof reason);
-    throw InputError(info.name + ": " + reason);
+    fail(info.name + ": ", made.error());
   }
-  Detector& detector = *made;
+  DetectorT& detector = *made;
   GrayImage image;
   std::int64_t frames = 0;
   while (source.read(image)) {
     Expected<Record> record = detector.step(image.view());
     if (!record) {
-      char reason[160];
-      format_error(record.error(), reason, sizeof reason);
-      throw InputError(info.name + ": frame " + std::to_string(frames) + ": " + reason);
+      fail(info.name + ": frame " + std::to_string(frames) + ": ", record.error());
     }
     on_record(*record);
     ++frames;
   }
   return frames;
+}
+
+}  // namespace
+
+std::int64_t run_detector(FrameSource& source, const Params& params,
+                          const std::function<void(const Record&)>& on_record, DetectorPath path) {
+  if (path == DetectorPath::integer) {
+    return run<IntegerDetector, std::int32_t, &IntegerDetector::workspace_words>(source, params, on_record);
+  }
+  return run<Detector, float, &Detector::workspace_floats>(source, params, on_record);
 }
 
 }  // namespace lgmd::io

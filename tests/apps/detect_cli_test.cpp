@@ -165,6 +165,25 @@ TEST(DetectCli, RawYuyvIsReadThroughItsLumaBytes) {
   expect_one_line_error(run_lgmd("detect -q --yuyv --size 98x72 " + tmp.file("cut.yuyv")), "frame 14");
 }
 
+TEST(DetectCli, IntegerPathStaysWithinTheModelsTolerance) {
+  TempDir tmp;
+  write_looming_clip(tmp.file("loom.y4m"), 45);
+  // Table 1 is too conservative for this small clip; these make it collide from frame 26.
+  const std::string args = "detect -q --set T_de=100 --set C1=100 " + tmp.file("loom.y4m");
+  const std::vector<Record> reference = io::parse_records(run_lgmd(args).out, "f");
+  const CommandResult integer = run_lgmd(args + " --integer");
+  ASSERT_EQ(integer.status, 0) << integer.err;
+  const std::vector<Record> fixed = io::parse_records(integer.out, "i");
+  ASSERT_EQ(fixed.size(), reference.size());
+  bool any_collision = false;
+  for (std::size_t k = 0; k < fixed.size(); ++k) {
+    EXPECT_NEAR(fixed[k].kappa, reference[k].kappa, 0.03) << k;  // spec/model.md, integer path
+    EXPECT_EQ(fixed[k].collision, reference[k].collision) << k;
+    any_collision = any_collision || fixed[k].collision;
+  }
+  EXPECT_TRUE(any_collision) << "the looming clip should collide, or this test compares nothing";
+}
+
 TEST(DetectCli, HelpAndVersion) {
   const CommandResult help = run_lgmd("--help");
   EXPECT_EQ(help.status, 0);
