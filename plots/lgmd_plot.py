@@ -3,6 +3,7 @@
 
   lgmd_plot.py records SPEC.json   # 100*kappa and FFI against time, one panel per records file
   lgmd_plot.py layers SPEC.json    # input frame and its P, S, G maps for chosen frames
+  lgmd_plot.py tune-candidates|tune-lead|tune-sensitivity SPEC.json   # lgmd tune's report figures
 
 The C++ side writes the spec and the data; this script only draws. Spec fields are documented in
 records_figure() and layers_figure().
@@ -129,14 +130,110 @@ def layers_figure(spec):
     plt.close(fig)
 
 
+def _jitter(values, seed, scale):
+    """Small deterministic offsets so that candidates with equal rates do not hide each other."""
+    rng = np.random.default_rng(seed)
+    return np.asarray(values, dtype=float) + rng.uniform(-scale, scale, len(values))
+
+
+def tune_candidates_figure(spec):
+    """lgmd tune. spec: {"title", "points": [[false_alarm_rate, hit_rate] (null if undefined)],
+    "baseline": [far, hit], "best": [far, hit], "outputs"}."""
+    points = [(0.0 if far is None else far, 0.0 if hit is None else hit) for far, hit in spec["points"]]
+    fig, ax = plt.subplots(figsize=(5.6, 4.6))
+    if points:
+        far = _jitter([p[0] for p in points], 1, 0.012)
+        hit = _jitter([p[1] for p in points], 2, 0.012)
+        ax.scatter(far, hit, s=12, color=KAPPA, alpha=0.35, label="candidates (%d, jittered)" % len(points))
+    for key, colour, marker, label in (("baseline", CONTACT, "s", "baseline"), ("best", COLLISION, "*", "tuned")):
+        far, hit = spec[key]
+        ax.scatter([far or 0.0], [hit or 0.0], s=140, color=colour, marker=marker, label=label, zorder=3)
+    ax.set_xlim(-0.05, 1.05)
+    ax.set_ylim(-0.05, 1.05)
+    ax.set_xlabel("false-alarm rate")
+    ax.set_ylabel("hit rate")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="lower right")
+    ax.set_title(spec.get("title", "candidates"), fontsize=10)
+    fig.tight_layout()
+    for path in spec["outputs"]:
+        fig.savefig(path, dpi=spec.get("dpi", 120))
+    plt.close(fig)
+
+
+def tune_lead_figure(spec):
+    """lgmd tune. spec: {"title", "unit", "tuned": [lead times], "baseline": [lead times], "outputs"}."""
+    fig, ax = plt.subplots(figsize=(5.6, 3.8))
+    tuned, base = spec["tuned"], spec["baseline"]
+    values = tuned + base
+    if values:
+        low, high = min(values), max(values)
+        bins = np.linspace(low - 0.05, high + 0.05, 16)
+        ax.hist([base, tuned], bins=bins, color=[CONTACT, COLLISION],
+                label=["baseline (%d hits)" % len(base), "tuned (%d hits)" % len(tuned)])
+        ax.legend(fontsize=8)
+    else:
+        ax.text(0.5, 0.5, "no hit with a known contact frame", ha="center", va="center", transform=ax.transAxes)
+    ax.set_xlabel("lead time before contact (%s)" % spec.get("unit", "s"))
+    ax.set_ylabel("clips")
+    ax.set_title(spec.get("title", "lead times"), fontsize=10)
+    fig.tight_layout()
+    for path in spec["outputs"]:
+        fig.savefig(path, dpi=spec.get("dpi", 120))
+    plt.close(fig)
+
+
+def tune_sensitivity_figure(spec):
+    """lgmd tune. spec: {"title", "outputs", "panels": [{"param", "values", "labels" (choice names or null),
+    "log", "best", "hit_rate", "false_alarm_rate"}]}."""
+    panels = spec["panels"]
+    columns = min(4, max(1, len(panels)))
+    rows = max(1, (len(panels) + columns - 1) // columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(3.3 * columns, 2.6 * rows + 0.6), squeeze=False)
+    for k, panel in enumerate(panels):
+        ax = axes[k // columns][k % columns]
+        x = np.asarray(panel["values"], dtype=float)
+        hit = [np.nan if v is None else v for v in panel["hit_rate"]]
+        far = [np.nan if v is None else v for v in panel["false_alarm_rate"]]
+        ax.plot(x, hit, "o-", color=SPIKE, label="hit rate", ms=3)
+        ax.plot(x, far, "s--", color=COLLISION, label="false-alarm rate", ms=3)
+        ax.axvline(panel["best"], color=CONTACT, lw=0.8, ls=":")
+        if panel.get("log"):
+            ax.set_xscale("log")
+        if panel["labels"] and panel["labels"][0] is not None:
+            ax.set_xticks(x)
+            ax.set_xticklabels(panel["labels"])
+        ax.set_ylim(-0.05, 1.05)
+        ax.set_title(panel["param"], fontsize=9)
+        ax.tick_params(labelsize=7)
+        if k == 0:
+            ax.legend(fontsize=7)
+    for k in range(len(panels), rows * columns):
+        axes[k // columns][k % columns].set_visible(False)
+    fig.suptitle(spec.get("title", "sensitivity") + "  (dotted: tuned value)", fontsize=10)
+    fig.tight_layout()
+    for path in spec["outputs"]:
+        fig.savefig(path, dpi=spec.get("dpi", 120))
+    plt.close(fig)
+
+
+FIGURES = {
+    "records": records_figure,
+    "layers": layers_figure,
+    "tune-candidates": tune_candidates_figure,
+    "tune-lead": tune_lead_figure,
+    "tune-sensitivity": tune_sensitivity_figure,
+}
+
+
 def main(argv):
-    if len(argv) != 3 or argv[1] not in ("records", "layers"):
-        sys.stderr.write("usage: lgmd_plot.py records|layers SPEC.json\n")
+    if len(argv) != 3 or argv[1] not in FIGURES:
+        sys.stderr.write("usage: lgmd_plot.py %s SPEC.json\n" % "|".join(FIGURES))
         return 2
     with open(argv[2]) as handle:
         spec = json.load(handle)
     try:
-        (records_figure if argv[1] == "records" else layers_figure)(spec)
+        FIGURES[argv[1]](spec)
     except (OSError, KeyError, ValueError) as error:
         sys.stderr.write("lgmd_plot.py: %s: %s\n" % (argv[2], error))
         return 1
