@@ -16,6 +16,7 @@ add_library(lgmd_sim STATIC
   src/scenario.cpp
   src/command_link.cpp
   src/flight.cpp
+  src/trials.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 target_include_directories(lgmd_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(lgmd_sim PUBLIC lgmd_control lgmd_core PRIVATE tomlplusplus::tomlplusplus lgmd_warnings)

@@ -12,9 +12,14 @@ add_executable(lgmd
   evaluate_command.cpp
   plot_command.cpp
   layers_command.cpp
+  tune_command.cpp
+  fly_command.cpp
+  trials_command.cpp
   param_options.cpp
   input_options.cpp
   progress.cpp)
 target_compile_definitions(lgmd PRIVATE LGMD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lgmd PRIVATE lgmd_link_host lgmd_io lgmd_core CLI11::CLI11 lgmd_warnings)
 target_link_libraries(lgmd PRIVATE lgmd_eval lgmd_stimulus)
+target_link_libraries(lgmd PRIVATE lgmd_tune)
+target_link_libraries(lgmd PRIVATE lgmd_sim)

@@ -1,0 +1,93 @@
+// Monte Carlo trials: randomised variants of a scenario, their outcomes, and the statistics over them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lgmd/sim/flight.hpp"
+#include "lgmd/sim/scenario.hpp"
+
+namespace lgmd::sim {
+
+/// How far each run departs from the scenario. Offsets are uniform in [-x, +x]; factors uniform in [lo, hi].
+struct TrialRanges {
+  double obstacle_dx = 0.5;   ///< m, along the route
+  double obstacle_dy = 0.15;  ///< m, across the route (small enough that the route still hits the box)
+  double obstacle_size_lo = 0.4, obstacle_size_hi = 0.8;      ///< m, width and depth (drawn separately)
+  double obstacle_height_lo = 1.5, obstacle_height_hi = 2.5;  ///< m
+  double start_dx = 0.2, start_dy = 0.15;                     ///< m
+  double speed_lo = 0.8, speed_hi = 1.2;                      ///< factor on the cruise speed
+  double noise_lo = 0.5, noise_hi = 1.5;                      ///< factor on every sensor noise level
+};
+
+/// The draw of one run. Every run draws all fields, with or without an obstacle, so a run's draw
+/// depends only on (base seed, index).
+struct TrialSetup {
+  std::uint64_t index = 0;
+  std::uint64_t seed = 0;  ///< the flight's own seed (sensor noise, biases)
+  double obstacle_x = 0.0, obstacle_y = 0.0;
+  double obstacle_sx = 0.0, obstacle_sy = 0.0, obstacle_sz = 0.0;
+  double start_x = 0.0, start_y = 0.0;
+  double cruise_speed = 0.0;  ///< m/s
+  double noise_factor = 1.0;
+};
+
+/// What a run gave.
+struct TrialOutcome {
+  TrialSetup setup;
+  bool has_obstacle = false;
+  bool collided = false;
+  std::string collision_with;
+  bool reached_goal = false;
+  bool success = false;      ///< reached the destination without a collision
+  bool false_avoid = false;  ///< at least one avoid with no obstacle ahead within 3 m
+  double first_detection_distance_m = -1.0;
+  double first_detection_ttc_s = -1.0;
+  double min_clearance_m = -1.0;
+  std::uint32_t avoid_count = 0;
+  std::uint32_t slowdown_count = 0;
+  double sim_seconds = 0.0;
+  double wall_seconds = 0.0;  ///< host time; not part of the statistics (it depends on the machine)
+};
+
+/// The seed of run `index` of a sweep with base seed `base`: a SplitMix64 mix of both, so runs are
+/// independent of each other and of how the sweep is split across threads or shards.
+std::uint64_t trial_seed(std::uint64_t base, std::uint64_t index);
+
+/// Draws run `index` around `base` (a scenario with no obstacle keeps none).
+TrialSetup draw_trial(const Scenario& base, std::uint64_t base_seed, std::uint64_t index,
+                      const TrialRanges& ranges = TrialRanges{});
+
+/// `base` with the draw applied: obstacle moved and resized, start moved, speed and noise scaled, seed set.
+Scenario apply_trial(const Scenario& base, const TrialSetup& setup);
+
+/// Flies one run.
+TrialOutcome run_trial(const Scenario& base, const TrialSetup& setup);
+
+/// The linear-interpolation percentile (numpy's default) of `values`, p in [0, 100]; -1 if empty.
+double percentile(std::vector<double> values, double p);
+
+/// Statistics over a set of runs. Rates are fractions of `runs`; distance and time statistics are over
+/// the runs that had a first detection (`detections` of them).
+struct TrialsStats {
+  std::size_t runs = 0;
+  double success_rate = 0.0;
+  double collision_rate = 0.0;
+  double false_avoid_rate = 0.0;
+  std::size_t detections = 0;
+  double detection_distance_median_m = -1.0;
+  double detection_distance_p10_m = -1.0;
+  double ttc_median_s = -1.0;
+  double ttc_p10_s = -1.0;
+  double min_clearance_m = -1.0;         ///< least over all runs (-1: no obstacle)
+  double min_clearance_median_m = -1.0;  ///< median of the runs' least clearances
+  double mean_avoids = 0.0;
+  double mean_slowdowns = 0.0;
+  double sim_seconds = 0.0;  ///< total simulated time
+};
+
+/// Order-independent: the runs are sorted by index first.
+TrialsStats summarise(std::vector<TrialOutcome> runs);
+
+}  // namespace lgmd::sim
