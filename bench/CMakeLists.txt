@@ -2,3 +2,18 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_core bench_core.cpp)
 target_link_libraries(bench_core PRIVATE lgmd_core benchmark::benchmark lgmd_warnings)
+
+# This machine's limits (memory bandwidth, peak add/mul rate) for docs/performance.md.
+add_executable(bench_machine bench_machine.cpp)
+target_link_libraries(bench_machine PRIVATE lgmd_warnings)
+target_compile_options(bench_machine PRIVATE -Wno-psabi)
+
+# Whole-process baselines for script/bench: the same model written the way a user would (not part of the product).
+if(TARGET lgmd_io)
+  add_executable(baseline_naive baseline_naive.cpp)
+  target_link_libraries(baseline_naive PRIVATE lgmd_io lgmd_core lgmd_warnings)
+  add_executable(baseline_opencv baseline_opencv.cpp)
+  target_include_directories(baseline_opencv SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
+  target_link_libraries(baseline_opencv PRIVATE lgmd_io lgmd_core ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY}
+                                                lgmd_warnings)
+endif()
