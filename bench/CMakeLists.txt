@@ -17,3 +17,9 @@ if(TARGET lgmd_io)
   target_link_libraries(baseline_opencv PRIVATE lgmd_io lgmd_core ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY}
                                                 lgmd_warnings)
 endif()
+
+# Simulator: one rendered camera frame and whole 60 s closed-loop flights.
+if(TARGET lgmd_sim)
+  add_executable(bench_sim bench_sim.cpp)
+  target_link_libraries(bench_sim PRIVATE lgmd_sim benchmark::benchmark lgmd_warnings)
+endif()

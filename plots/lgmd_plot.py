@@ -4,6 +4,7 @@
   lgmd_plot.py records SPEC.json   # 100*kappa and FFI against time, one panel per records file
   lgmd_plot.py layers SPEC.json    # input frame and its P, S, G maps for chosen frames
   lgmd_plot.py tune-candidates|tune-lead|tune-sensitivity SPEC.json   # lgmd tune's report figures
+  lgmd_plot.py flight|flight-tuning SPEC.json   # lgmd fly's top view and series; closed-loop tuning
 
 The C++ side writes the spec and the data; this script only draws. Spec fields are documented in
 records_figure() and layers_figure().
@@ -217,12 +218,155 @@ def tune_sensitivity_figure(spec):
     plt.close(fig)
 
 
+TASK_COLOURS = {"takeoff": "#999999", "cruise": "#0072B2", "avoid": "#D55E00", "slowdown": "#E69F00",
+                "hover": "#009E73", "land": "#CC79A7", "done": "#000000", "idle": "#999999"}
+
+
+def read_table(path):
+    """A CSV file as a dict of column name -> list of strings."""
+    with open(path, newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    return {key: [row[key] for row in rows] for key in (rows[0].keys() if rows else [])}
+
+
+def flight_figures(spec):
+    """lgmd fly's figures (the paper's Figs. 9-10). spec: {"title", "trajectory" (trajectory.csv),
+    "records" (detector.csv), "truth" (truth.csv: frame, t, obstacle_clearance_m), "summary" (summary.json
+    members), "events" (events.jsonl objects), "T_s", "T_FFI", "dpi", "top_view" and "series" (output paths)}."""
+    from matplotlib.patches import Rectangle
+
+    summary, events = spec["summary"], spec["events"]
+    traj = read_table(spec["trajectory"])
+    x = np.array(traj["x"], dtype=float)
+    y = np.array(traj["y"], dtype=float)
+    t = np.array(traj["t"], dtype=float)
+    task = traj["task"]
+    avoids = [e for e in events if e.get("kind") == "transition" and e.get("cause") == "lgmd_avoid"]
+    collisions = [e for e in events if e.get("kind") == "collision"]
+
+    # Top view: the room, the box, the path coloured by task, the first detection acted on.
+    room = summary["room"]
+    fig, ax = plt.subplots(figsize=(7.6, 4.0 * room[1] / room[0] + 1.6))
+    ax.add_patch(Rectangle((0, 0), room[0], room[1], fill=False, lw=1.5, color="#444444"))
+    for box in summary["obstacles"]:
+        lo, hi = box["min"], box["max"]
+        ax.add_patch(Rectangle((lo[0], lo[1]), hi[0] - lo[0], hi[1] - lo[1], facecolor="#BBBBBB",
+                               edgecolor="#333333", hatch="//", label="obstacle"))
+    start = 0
+    seen = set()
+    for k in range(1, len(task) + 1):
+        if k == len(task) or task[k] != task[start]:
+            name = task[start]
+            ax.plot(x[start:k + 1], y[start:k + 1], color=TASK_COLOURS.get(name, "#555555"), lw=1.8,
+                    label=None if name in seen else name)
+            seen.add(name)
+            start = k
+    ax.plot(*summary["start"], "o", color="#000000", ms=6, label="start")
+    ax.plot(*summary["destination"], "s", color="#000000", mfc="none", ms=8, label="destination")
+    if avoids:
+        first = avoids[0]
+        ax.plot(first["x"], first["y"], "*", color=COLLISION, ms=15, mec="#000000",
+                label="first detection (%.2f m from the box)" % first["clearance_m"]
+                if first["clearance_m"] >= 0 else "first detection")
+        if len(avoids) > 1:
+            ax.plot([e["x"] for e in avoids[1:]], [e["y"] for e in avoids[1:]], "*", color="#FFFFFF",
+                    mec=COLLISION, ms=10, label="later avoids")
+    for c in collisions:
+        ax.plot(c["x"], c["y"], "X", color="#FF0000", ms=12, mec="#000000", label="collision (%s)" % c["with"])
+    ax.set_xlim(-0.2, room[0] + 0.2)
+    ax.set_ylim(-0.2, room[1] + 0.2)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.grid(alpha=0.25)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=4, framealpha=0.85)
+    outcome = "collided with the %s" % summary["collision_with"] if summary["collided"] else (
+        "reached the goal" if summary["reached_goal"] else "did not reach the goal")
+    ax.set_title("%s: top view, %s" % (spec.get("title", "flight"), outcome), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(spec["top_view"], dpi=spec.get("dpi", 120))
+    plt.close(fig)
+
+    # 100*kappa and FFI against time, the task shaded, the true distance to the box on a second axis.
+    frames, kappa, ffi, spike, collision = read_records(spec["records"])
+    truth = read_table(spec["truth"])
+    ft = np.array(truth["t"], dtype=float)
+    clearance = np.array(truth["obstacle_clearance_m"], dtype=float)
+    fig, ax = plt.subplots(figsize=(8.0, 3.8))
+    start = 0
+    for k in range(1, len(task) + 1):
+        if k == len(task) or task[k] != task[start]:
+            if task[start] in ("avoid", "slowdown"):
+                ax.axvspan(t[start], t[min(k, len(t) - 1)], color=TASK_COLOURS[task[start]], alpha=0.15, lw=0)
+            start = k
+    ax.plot(ft, 100.0 * kappa, color=KAPPA, lw=1.2, label="100·κ")
+    ax.plot(ft, ffi, color=FFI, lw=1.0, label="FFI")
+    ax.axhline(spec["T_s"], color=KAPPA, ls="--", lw=0.9, label="T_s = %g" % spec["T_s"])
+    ax.axhline(spec["T_FFI"], color=FFI, ls="--", lw=0.9, label="T_FFI = %g" % spec["T_FFI"])
+    if spike.any():
+        ax.plot(ft[spike], 100.0 * kappa[spike], "|", color=SPIKE, ms=8, mew=1.2, label="spike")
+    for k, e in enumerate(avoids):
+        ax.axvline(e["t"], color=COLLISION, lw=1.4, label="avoid acted on" if k == 0 else None)
+    for c in collisions:
+        ax.axvline(c["t"], color="#FF0000", lw=2.0, ls=":", label="collision")
+    ax.set_ylim(0.0, max(105.0, spec["T_FFI"] * 1.1, float(np.max(ffi)) * 1.05 if len(ffi) else 0.0))
+    ax.set_xlim(0.0, max(float(ft[-1]) if len(ft) else 1.0, 1.0))
+    ax.set_xlabel("time (s)   (shaded: avoid in red, slowdown in yellow)")
+    ax.set_ylabel("100·κ, FFI (grey levels)")
+    ax.grid(alpha=0.25)
+    if np.any(clearance >= 0):
+        twin = ax.twinx()
+        twin.plot(ft, np.where(clearance >= 0, clearance, np.nan), color="#555555", lw=0.9, ls="-.",
+                  label="true distance to the box")
+        twin.set_ylabel("distance to the box (m)")
+        twin.set_ylim(0.0, max(1.0, float(np.nanmax(np.where(clearance >= 0, clearance, np.nan))) * 1.05))
+        twin.legend(fontsize=7, loc="upper right", framealpha=0.85)
+    ax.legend(fontsize=7, loc="upper left", framealpha=0.85, ncol=2)
+    ax.set_title("%s: LGMD output and FFI" % spec.get("title", "flight"), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(spec["series"], dpi=spec.get("dpi", 120))
+    plt.close(fig)
+
+
+def flight_tuning_figure(spec):
+    """Detection distance against false avoids over parameter sets (docs/flight). spec: {"title", "dpi",
+    "outputs", "points": [{"label", "success_rate", "false_avoid_rate", "detection_median_m",
+    "detection_p10_m", "shipped" (bool)}]}."""
+    points = spec["points"]
+    fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.0))
+    for p in points:
+        colour = COLLISION if p.get("shipped") else KAPPA
+        axes[0].errorbar(100.0 * p["false_avoid_rate"], p["detection_median_m"],
+                         yerr=[[max(0.0, p["detection_median_m"] - p["detection_p10_m"])], [0.0]], fmt="o",
+                         color=colour, capsize=3)
+        axes[0].annotate(p["label"], (100.0 * p["false_avoid_rate"], p["detection_median_m"]), fontsize=6,
+                         xytext=(3, 3), textcoords="offset points")
+        axes[1].plot(100.0 * p["false_avoid_rate"], 100.0 * p["success_rate"], "o", color=colour)
+        axes[1].annotate(p["label"], (100.0 * p["false_avoid_rate"], 100.0 * p["success_rate"]), fontsize=6,
+                         xytext=(3, 3), textcoords="offset points")
+    axes[0].set_xlabel("false avoids on arena-empty (% of runs)")
+    axes[0].set_ylabel("detection distance on arena (m): median, bar to p10")
+    axes[1].set_xlabel("false avoids on arena-empty (% of runs)")
+    axes[1].set_ylabel("success on arena (% of runs)")
+    for ax in axes:
+        ax.axvline(5.0, color="#888888", ls="--", lw=0.8)
+        ax.grid(alpha=0.25)
+    axes[1].axhline(90.0, color="#888888", ls="--", lw=0.8)
+    fig.suptitle(spec.get("title", "detector parameters in closed loop") + "  (red: shipped)", fontsize=10)
+    fig.tight_layout()
+    for path in spec["outputs"]:
+        fig.savefig(path, dpi=spec.get("dpi", 120))
+    plt.close(fig)
+
+
 FIGURES = {
     "records": records_figure,
     "layers": layers_figure,
     "tune-candidates": tune_candidates_figure,
     "tune-lead": tune_lead_figure,
     "tune-sensitivity": tune_sensitivity_figure,
+    "flight": flight_figures,
+    "flight-tuning": flight_tuning_figure,
 }
 
 

@@ -18,6 +18,7 @@
 #include "lgmd/io/y4m.hpp"
 #include "lgmd/sim/flight.hpp"
 #include "lgmd/sim/scenario.hpp"
+#include "lgmd/sim/trials.hpp"
 
 namespace lgmd::cli {
 
@@ -29,6 +30,7 @@ using json = nlohmann::ordered_json;
 struct FlyOptions {
   std::string scenario;
   std::optional<std::uint64_t> seed;
+  std::optional<std::uint64_t> trial;
   std::vector<std::string> sets;
   std::string output = "flight";
   bool video = false;
@@ -149,6 +151,7 @@ void plot(const sim::Scenario& sc, const json& summary, const std::vector<json>&
   const json spec = {{"title", "lgmd fly " + sc.name + " (seed " + std::to_string(sc.seed) + ")"},
                      {"trajectory", (dir / "trajectory.csv").string()},
                      {"records", (dir / "detector.csv").string()},
+                     {"truth", (dir / "truth.csv").string()},
                      {"summary", summary},
                      {"events", events},
                      {"T_s", sc.detector.T_s},
@@ -180,7 +183,12 @@ void run(const FlyOptions& o) {
   } catch (const sim::ScenarioError& e) {
     throw ExitStatus(2, e.what());
   }
-  if (o.seed) sc.seed = *o.seed;
+  if (o.trial) {
+    // Run `trial` of `lgmd trials SCENARIO --seed S`: the same draw, so a run can be looked at closely.
+    sc = sim::apply_trial(sc, sim::draw_trial(sc, o.seed.value_or(sc.seed), *o.trial));
+  } else if (o.seed) {
+    sc.seed = *o.seed;
+  }
   const fs::path dir(o.output);
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -235,6 +243,9 @@ void add_fly_command(CLI::App& app) {
                   "Override a scenario value: KEY=VALUE with a dotted KEY (obstacle.center=[5,3.2], "
                   "noise.camera=3, duration_s=20) or a detector/control parameter name (T_s=30)")
       ->type_name("KEY=VALUE");
+  cmd->add_option("--trial", o->trial,
+                  "Fly run INDEX of `lgmd trials SCENARIO --seed S` (its randomised obstacle, start, speed, noise)")
+      ->type_name("INDEX");
   cmd->add_option("-o,--output", o->output, "Output folder")->capture_default_str();
   cmd->add_flag("--video", o->video, "Also write the camera's view (camera.y4m, and camera.mp4 with ffmpeg)");
   cmd->add_flag("--no-plot", o->no_plot, "Do not draw top_view.png and kappa_ffi.png");

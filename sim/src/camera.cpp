@@ -21,29 +21,35 @@ inline std::uint32_t hash3(std::int64_t a, std::int64_t b, std::uint32_t seed) {
   return h;
 }
 
+// floor() for the texture cells: without SSE4.1 (the x86-64 baseline) std::floor is a library call per use.
+inline std::int64_t floor_cell(double x) {
+  const auto i = static_cast<std::int64_t>(x);
+  return static_cast<double>(i) > x ? i - 1 : i;
+}
+
 // The texture's grey level at face coordinates (u, v). `footprint` is the pixel's size on the surface
 // (m): patterns finer than it fade to their mean, a cheap stand-in for area sampling that keeps distant
 // and grazing surfaces from aliasing into flicker (which the LGMD would see as motion).
 inline double shade(const Texture& t, double u, double v, double footprint, std::uint32_t face) {
   const double mean = 0.5 * (t.low + t.high);
   if (t.kind == Texture::Kind::plain) return mean;
-  const double cu = std::floor(u / t.cell);
-  const double cv = std::floor(v / t.cell);
+  const double inv_cell = 1.0 / t.cell;
+  const std::int64_t cu = floor_cell(u * inv_cell);
+  const std::int64_t cv = floor_cell(v * inv_cell);
   double raw = 0.0;
   switch (t.kind) {
     case Texture::Kind::checker:
-      raw = ((static_cast<std::int64_t>(cu) + static_cast<std::int64_t>(cv)) & 1) != 0 ? t.high : t.low;
+      raw = ((cu + cv) & 1) != 0 ? t.high : t.low;
       break;
-    case Texture::Kind::stripes: raw = (static_cast<std::int64_t>(cu) & 1) != 0 ? t.high : t.low; break;
+    case Texture::Kind::stripes: raw = (cu & 1) != 0 ? t.high : t.low; break;
     case Texture::Kind::tiles: {
-      const std::uint32_t h =
-          hash3(static_cast<std::int64_t>(cu), static_cast<std::int64_t>(cv), t.seed * 0x27D4EB2Fu + face);
+      const std::uint32_t h = hash3(cu, cv, t.seed * 0x27D4EB2Fu + face);
       raw = t.low + (t.high - t.low) * static_cast<double>(h >> 8) * (1.0 / 16777216.0);
       break;
     }
     case Texture::Kind::plain: break;
   }
-  const double ratio = footprint / t.cell;
+  const double ratio = footprint * inv_cell;
   const double keep = std::clamp(1.25 - ratio, 0.0, 1.0);
   return mean + (raw - mean) * keep;
 }
@@ -175,19 +181,27 @@ void Camera::render(const Scene& scene, const Pose* poses, int count, Rng& rng, 
   std::fill(accum_.begin(), accum_.end(), 0.0f);
   for (int i = 0; i < count; ++i) accumulate(scene, poses[i], accum_.data());
   const float scale = 1.0f / static_cast<float>(std::max(count, 1));
-  // Noise: a sum of four 16-bit uniforms (Irwin-Hall), scaled to unit variance: close to Gaussian,
-  // portable, and four times cheaper than Box-Muller per pixel.
+  // Noise: a sum of four 16-bit uniforms (Irwin-Hall), scaled to unit variance: close to Gaussian and
+  // portable. The 64-bit words come from a SplitMix64 sequence seeded once per frame from `rng`: the
+  // Mersenne Twister per pixel cost as much as the ray casting.
   const float sigma = static_cast<float>(config_.noise_sigma);
   const float unit = std::sqrt(3.0f) / 65536.0f;
+  std::uint64_t state = rng.next();
   for (std::size_t k = 0; k < pixels; ++k) {
     float v = accum_[k] * scale;
     if (sigma > 0.0f) {
-      const std::uint64_t r = rng.next();
+      state += 0x9E3779B97F4A7C15ull;
+      std::uint64_t r = state;
+      r = (r ^ (r >> 30)) * 0xBF58476D1CE4E5B9ull;
+      r = (r ^ (r >> 27)) * 0x94D049BB133111EBull;
+      r ^= r >> 31;
       const float s =
           static_cast<float>((r & 0xFFFF) + ((r >> 16) & 0xFFFF) + ((r >> 32) & 0xFFFF) + (r >> 48)) - 2.0f * 65535.0f;
       v += sigma * unit * s;
     }
-    out[k] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+    // Clamped first, so adding 0.5 and truncating rounds half up (lround's cost showed in profiles).
+    v = std::clamp(v, 0.0f, 255.0f);
+    out[k] = static_cast<std::uint8_t>(static_cast<int>(v + 0.5f));
   }
 }
 

@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -145,27 +144,6 @@ TEST(Camera, MotionBlurAveragesTheSubFrames) {
   for (std::size_t k = 0; k < one.size(); ++k) {
     EXPECT_NEAR(blurred[k], 0.5 * (one[k] + two[k]), 1.0);
   }
-}
-
-TEST(Camera, RenderSpeedReport) {
-  // Not a timed test: prints the per-frame cost of the arena-like scene for the report.
-  Camera cam(CameraConfig{});
-  Scene scene = box_scene(0.6, 4.0);
-  scene.room.min = Vec3{0.0, -3.0, 0.0};
-  scene.room.max = Vec3{10.0, 3.0, 3.0};
-  scene.room.texture = Texture{};
-  scene.floor = Texture{Texture::Kind::tiles, 0.2, 60.0, 160.0, 2};
-  Rng rng(1);
-  std::vector<std::uint8_t> img;
-  const int frames = 300;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < frames; ++k) {
-    const Pose pose{Vec3{1.0 + 0.01 * k, 0.0, 1.0}, from_euler(Euler{0.01, 0.02, 0.0})};
-    cam.render(scene, &pose, 1, rng, img);
-  }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / frames;
-  std::printf("render: %.3f ms per 99x72 frame (%d frames)\n", ms, frames);
-  EXPECT_GT(ms, 0.0);
 }
 
 }  // namespace
