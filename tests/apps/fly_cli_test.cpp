@@ -1,0 +1,243 @@
+// End-to-end tests of `lgmd fly` and `lgmd trials`: they run the built binary as a user would.
+// Flights are shortened with --set (one-way routes, short durations) to keep the suite fast.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_runner.hpp"
+#include "lgmd/io/record_format.hpp"
+#include "plot_helpers.hpp"
+
+namespace lgmd::test {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+json read_json(const std::string& path) { return json::parse(read_file(path)); }
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// runs.jsonl without the host-time field, which is the only thing allowed to differ between runs.
+std::vector<json> runs_without_wall(const std::string& path) {
+  std::vector<json> runs;
+  for (const std::string& line : lines_of(read_file(path))) {
+    json j = json::parse(line);
+    j.erase("wall_seconds");
+    runs.push_back(j);
+  }
+  return runs;
+}
+
+// The statistics members of a trials summary.json.
+json stats_of(const json& s) {
+  json out;
+  for (const char* key : {"runs", "success_rate", "collision_rate", "false_avoid_rate", "detections",
+                          "detection_distance_m", "ttc_at_detection_s", "min_clearance_m", "mean_avoids",
+                          "mean_slowdowns", "sim_seconds", "scenario", "base_seed", "runs_total"}) {
+    out[key] = s.at(key);
+  }
+  return out;
+}
+
+bool is_one_line_error(const CommandResult& r) {
+  return r.status != 0 && count_lines(r.err) == 1 && r.err.rfind("lgmd: error: ", 0) == 0;
+}
+
+// The CLI end-to-end test: the arena's route crosses the box; the flight must avoid it and reach the goal.
+TEST(FlyCli, ArenaAvoidsTheBoxAndWritesEveryFile) {
+  const TempDir dir;
+  const bool plots = have_matplotlib();
+  const CommandResult r = run_lgmd("fly arena --set route.round_trip=false -o '" + dir.file("out") + "'" +
+                                   (plots ? "" : " --no-plot"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json s = read_json(dir.file("out/summary.json"));
+  EXPECT_FALSE(s.at("collided").get<bool>());
+  EXPECT_TRUE(s.at("reached_goal").get<bool>());
+  EXPECT_GE(s.at("avoid_count").get<int>(), 1);
+  EXPECT_GT(s.at("first_detection_distance_m").get<double>(), 0.3);
+  EXPECT_GT(s.at("min_clearance_m").get<double>(), 0.0);
+  for (const char* key : {"slowdown_count", "sim_seconds", "frames"}) EXPECT_TRUE(s.contains(key)) << key;
+  const int frames = s.at("frames").get<int>();
+  EXPECT_NEAR(s.at("sim_seconds").get<double>() * 30.0, frames, 2.0);
+
+  // trajectory.csv: a header and one row per 20 ms with the task state.
+  const std::vector<std::string> traj = lines_of(read_file(dir.file("out/trajectory.csv")));
+  ASSERT_GT(traj.size(), 100u);
+  EXPECT_EQ(traj.front().rfind("t,x,y,z,vx,vy,vz,roll_deg,pitch_deg,yaw_deg,task", 0), 0u);
+  EXPECT_NEAR(static_cast<double>(traj.size() - 1), s.at("sim_seconds").get<double>() * 50.0, 2.0);
+  bool saw_avoid = false;
+  for (const std::string& row : traj) saw_avoid = saw_avoid || row.find(",avoid,") != std::string::npos;
+  EXPECT_TRUE(saw_avoid);
+
+  // detector.csv is in `lgmd detect`'s format: the records reader takes it, one record per frame.
+  const std::vector<Record> records = io::read_records(dir.file("out/detector.csv"));
+  ASSERT_EQ(static_cast<int>(records.size()), frames);
+  EXPECT_EQ(records.front().frame, 0u);
+  EXPECT_EQ(records.back().frame, static_cast<std::uint32_t>(frames - 1));
+
+  // events.jsonl: every line is a JSON object; an avoid transition caused by the LGMD and an end.
+  int avoids = 0, ends = 0;
+  for (const std::string& line : lines_of(read_file(dir.file("out/events.jsonl")))) {
+    const json e = json::parse(line);
+    ASSERT_TRUE(e.contains("t") && e.contains("kind")) << line;
+    avoids += e.value("cause", "") == "lgmd_avoid" ? 1 : 0;
+    ends += e.at("kind") == "end" ? 1 : 0;
+  }
+  EXPECT_EQ(avoids, s.at("avoid_count").get<int>());
+  EXPECT_EQ(ends, 1);
+  if (plots) {
+    EXPECT_TRUE(is_png(dir.file("out/top_view.png")));
+    EXPECT_TRUE(is_png(dir.file("out/kappa_ffi.png")));
+  }
+}
+
+TEST(FlyCli, WithSpikesImpossibleTheFlightHitsTheBox) {
+  const TempDir dir;
+  const CommandResult r =
+      run_lgmd("fly arena --set T_s=100 --set route.round_trip=false --no-plot -o '" + dir.file("out") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json s = read_json(dir.file("out/summary.json"));
+  EXPECT_TRUE(s.at("collided").get<bool>());
+  EXPECT_EQ(s.at("collision_with"), "obstacle");
+  EXPECT_FALSE(s.at("reached_goal").get<bool>());
+  EXPECT_NE(read_file(dir.file("out/events.jsonl")).find("\"kind\":\"collision\""), std::string::npos);
+}
+
+TEST(FlyCli, VideoIsAY4mOfEveryFrame) {
+  const TempDir dir;
+  const CommandResult r = run_lgmd("fly arena-empty --set duration_s=1 --video --no-plot -o '" + dir.file("out") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const int frames = read_json(dir.file("out/summary.json")).at("frames").get<int>();
+  ASSERT_GT(frames, 20);
+  const std::string y4m = read_file(dir.file("out/camera.y4m"));
+  ASSERT_EQ(y4m.rfind("YUV4MPEG2 W99 H72 F30:1", 0), 0u);
+  const std::size_t header = y4m.find('\n') + 1;
+  EXPECT_EQ(y4m.size(), header + static_cast<std::size_t>(frames) * (6 + 99 * 72));
+}
+
+TEST(FlyCli, SeedChangesTheFlightAndTheSameSeedRepeatsIt) {
+  const TempDir dir;
+  const std::string common = "fly arena-empty --set duration_s=4 --no-plot ";
+  ASSERT_EQ(run_lgmd(common + "--seed 5 -o '" + dir.file("a") + "'").status, 0);
+  ASSERT_EQ(run_lgmd(common + "--seed 5 -o '" + dir.file("b") + "'").status, 0);
+  ASSERT_EQ(run_lgmd(common + "--seed 6 -o '" + dir.file("c") + "'").status, 0);
+  EXPECT_EQ(read_file(dir.file("a/trajectory.csv")), read_file(dir.file("b/trajectory.csv")));
+  EXPECT_EQ(read_file(dir.file("a/detector.csv")), read_file(dir.file("b/detector.csv")));
+  EXPECT_NE(read_file(dir.file("a/detector.csv")), read_file(dir.file("c/detector.csv")));
+}
+
+TEST(FlyCli, BadScenarioOrSetIsOneLineError) {
+  const TempDir dir;
+  const std::string out = " --no-plot -o '" + dir.file("out") + "'";
+  for (const std::string& args :
+       {std::string("fly no-such-scenario"), std::string("fly arena --set noise.camera=-1"),
+        std::string("fly arena --set obstacle.center=[50,3]"), std::string("fly arena --set bogus_key=1"),
+        std::string("fly arena --set T_s=oops"), std::string("fly arena --set justtext"),
+        std::string("fly '" + dir.file("missing.toml") + "'")}) {
+    const CommandResult r = run_lgmd(args + out);
+    EXPECT_TRUE(is_one_line_error(r)) << args << ": status " << r.status << ", stderr: " << r.err;
+  }
+  // A TOML syntax error names the file and line.
+  {
+    std::ofstream bad(dir.file("bad.toml"));
+    bad << "name = \"x\"\n[arena\nsize = [1, 2]\n";
+  }
+  const CommandResult r = run_lgmd("fly '" + dir.file("bad.toml") + "'" + out);
+  EXPECT_TRUE(is_one_line_error(r)) << r.err;
+  EXPECT_NE(r.err.find("bad.toml:2"), std::string::npos) << r.err;
+}
+
+// Short runs: 6 s flights (takeoff and the first metres of cruise) are enough to exercise the machinery.
+const std::string kShortTrials = "trials arena --runs 4 --seed 9 --set duration_s=6 -q ";
+
+TEST(TrialsCli, ResultsDoNotDependOnJobs) {
+  const TempDir dir;
+  ASSERT_EQ(run_lgmd(kShortTrials + "--jobs 1 -o '" + dir.file("j1") + "'").status, 0);
+  const CommandResult r = run_lgmd(kShortTrials + "--jobs 2 -o '" + dir.file("j2") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<json> a = runs_without_wall(dir.file("j1/runs.jsonl"));
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_EQ(a, runs_without_wall(dir.file("j2/runs.jsonl")));
+  EXPECT_EQ(stats_of(read_json(dir.file("j1/summary.json"))), stats_of(read_json(dir.file("j2/summary.json"))));
+  // Runs are distinct draws, numbered 0..3 in order.
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].at("index").get<std::size_t>(), i);
+  EXPECT_NE(a[0].at("obstacle_center"), a[1].at("obstacle_center"));
+  EXPECT_NE(a[0].at("seed"), a[1].at("seed"));
+}
+
+TEST(TrialsCli, MergedShardsEqualOneFullRun) {
+  const TempDir dir;
+  ASSERT_EQ(run_lgmd(kShortTrials + "-o '" + dir.file("full") + "'").status, 0);
+  std::string merge = "trials --merge";
+  for (int k = 1; k <= 3; ++k) {
+    const std::string shard = dir.file("s" + std::to_string(k));
+    const CommandResult r = run_lgmd(kShortTrials + "--shard " + std::to_string(k) + "/3 -o '" + shard + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    merge += " '" + shard + "'";
+  }
+  // Slices of 4 runs in 3 shards: 1 + 1 + 2.
+  EXPECT_EQ(read_json(dir.file("s1/summary.json")).at("runs").get<int>(), 1);
+  EXPECT_EQ(read_json(dir.file("s3/summary.json")).at("runs").get<int>(), 2);
+  const CommandResult r = run_lgmd(merge + " -o '" + dir.file("merged") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(runs_without_wall(dir.file("full/runs.jsonl")), runs_without_wall(dir.file("merged/runs.jsonl")));
+  EXPECT_EQ(stats_of(read_json(dir.file("full/summary.json"))), stats_of(read_json(dir.file("merged/summary.json"))));
+
+  // The same shard twice, or shards of a different sweep, are refused.
+  EXPECT_TRUE(is_one_line_error(run_lgmd("trials --merge '" + dir.file("s1") + "' '" + dir.file("s1") + "' -o '" +
+                                         dir.file("twice") + "'")));
+  ASSERT_EQ(run_lgmd("trials arena --runs 4 --seed 10 --set duration_s=6 -q --shard 2/3 -o '" + dir.file("other") +
+                     "'")
+                .status,
+            0);
+  EXPECT_TRUE(is_one_line_error(run_lgmd("trials --merge '" + dir.file("s1") + "' '" + dir.file("other") + "' -o '" +
+                                         dir.file("mixed") + "'")));
+}
+
+TEST(TrialsCli, SummaryCountsHandComputedFromRuns) {
+  const TempDir dir;
+  ASSERT_EQ(run_lgmd(kShortTrials + "-o '" + dir.file("t") + "'").status, 0);
+  const std::vector<json> runs = runs_without_wall(dir.file("t/runs.jsonl"));
+  int success = 0, collided = 0;
+  double sim = 0.0;
+  for (const json& j : runs) {
+    success += j.at("success").get<bool>() ? 1 : 0;
+    collided += j.at("collided").get<bool>() ? 1 : 0;
+    sim += j.at("sim_seconds").get<double>();
+    // 6 s flights end before the destination: no success, no collision.
+    EXPECT_FALSE(j.at("success").get<bool>());
+    EXPECT_NEAR(j.at("sim_seconds").get<double>(), 6.0, 1e-6);
+  }
+  const json s = read_json(dir.file("t/summary.json"));
+  EXPECT_EQ(s.at("runs").get<int>(), 4);
+  EXPECT_DOUBLE_EQ(s.at("success_rate").get<double>(), success / 4.0);
+  EXPECT_DOUBLE_EQ(s.at("collision_rate").get<double>(), collided / 4.0);
+  EXPECT_NEAR(s.at("sim_seconds").get<double>(), sim, 1e-9);
+}
+
+TEST(TrialsCli, BadArgumentsAreOneLineErrors) {
+  const TempDir dir;
+  const std::string out = " -o '" + dir.file("out") + "'";
+  for (const std::string& args :
+       {std::string("trials arena"), std::string("trials --runs 3"), std::string("trials arena --runs 3 --shard 3/2"),
+        std::string("trials arena --runs 3 --shard 0/2"), std::string("trials arena --runs 3 --shard x"),
+        std::string("trials nowhere --runs 3"), std::string("trials arena --runs 3 --set noise.flow=-2"),
+        std::string("trials --merge '" + dir.file("nothing") + "'")}) {
+    const CommandResult r = run_lgmd(args + out);
+    EXPECT_TRUE(is_one_line_error(r)) << args << ": status " << r.status << ", stderr: " << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace lgmd::test
