@@ -1,5 +1,6 @@
 // `lgmd tune MANIFEST`: fits detector parameters to labelled clips with CMA-ES and reports, on held-out
 // clips, how well they generalise; writes a params file ready for --params.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,10 +13,13 @@
 #include "lgmd/eval/manifest.hpp"
 #include "lgmd/eval/parallel.hpp"
 #include "lgmd/eval/plotting.hpp"
+#include "lgmd/eval/report.hpp"
 #include "lgmd/io/frame_source.hpp"
 #include "lgmd/io/params_file.hpp"
+#include "lgmd/sim/scenario.hpp"
 #include "lgmd/tune/clip_cache.hpp"
 #include "lgmd/tune/cross_validation.hpp"
+#include "lgmd/tune/flights.hpp"
 #include "lgmd/tune/report.hpp"
 #include "param_options.hpp"
 #include "stopwatch.hpp"
@@ -42,6 +46,8 @@ struct TuneOptions {
   int sensitivity_points = 9;
   bool no_plots = false;
   bool quiet = false;
+  std::string flights;  ///< --flights SCENARIO
+  int runs = 8;
 };
 
 void write_text(const std::string& path, const std::string& text) {
@@ -88,6 +94,108 @@ void draw(const std::string& mode, const nlohmann::json& spec, const eval::Scrat
   }
 }
 
+std::string rate_text(double r, int runs) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f (%d/%d)", r, static_cast<int>(std::lround(r * runs)), runs);
+  return buf;
+}
+
+std::string metres(double m) {
+  if (m < 0) {
+    return "-";
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f m", m);
+  return buf;
+}
+
+// --flights: the search over lgmd trials' randomised runs of a scenario and its obstacle-free twin.
+void run_flights(const TuneOptions& o) {
+  if (o.runs < 1) {
+    throw ExitStatus(2, "--runs must be at least 1");
+  }
+  tune::FlightTuneConfig config;
+  config.scenario = sim::load_scenario(o.flights);
+  config.twin = tune::obstacle_free_twin(config.scenario);
+  if (config.scenario.scene.obstacles.empty()) {
+    throw ExitStatus(2, o.flights + ": the scenario has no obstacle, so success says nothing about detection");
+  }
+  config.baseline =
+      o.params.file.empty() && o.params.sets.empty() ? config.scenario.detector : resolve_params(o.params);
+  config.space =
+      o.space.empty() ? tune::default_space(config.baseline) : tune::load_space_file(o.space, config.baseline);
+  config.objective = tune::parse_objective(o.objective == tune::kDefaultObjective ? tune::kDefaultFlightObjective
+                                                                                  : std::string_view(o.objective));
+  config.runs = o.runs;
+  config.search.budget = o.budget;
+  config.search.seed = o.seed;
+  config.test_seed = o.seed + 7919;
+  config.jobs = o.jobs;
+  const Stopwatch clock;
+  if (!o.quiet) {
+    config.progress = [&clock](const std::string& line) {
+      std::fprintf(stderr, "lgmd tune: [%6.1f s] %s\n", clock.seconds(), line.c_str());
+    };
+  }
+  const tune::FlightTuneResult r = tune::run_flight_tune(config);
+  fs::create_directories(o.output);
+  const fs::path dir(o.output);
+  std::string command = "lgmd tune --flights " + o.flights + " --runs " + std::to_string(o.runs) + " --objective '" +
+                        config.objective.text + "' --budget " + std::to_string(o.budget) + " --seed " +
+                        std::to_string(o.seed) + " -o " + o.output;
+  write_text((dir / "best.toml").string(),
+             "# lgmd tune: " + command + "\n# see tune.md for the test runs\n" + io::params_to_toml(r.best));
+  nlohmann::json j;
+  j["command"] = command;
+  j["scenario"] = config.scenario.name;
+  j["runs"] = o.runs;
+  j["objective"] = config.objective.text;
+  j["space"] = tune::space_to_toml(config.space);
+  auto flight_json = [](const tune::Metrics& m) {
+    return nlohmann::json{{"success_rate", m.success_rate},
+                          {"false_avoid_rate", m.false_avoid_rate},
+                          {"median_detection_m", m.median_detection_m},
+                          {"median_min_clearance_m", m.margin}};
+  };
+  j["train"] = {{"tuned", flight_json(r.train_best)}, {"baseline", flight_json(r.train_baseline)}};
+  j["test"] = {{"tuned", flight_json(r.test_best)}, {"baseline", flight_json(r.test_baseline)}};
+  j["best"] = eval::params_json(r.best);
+  j["baseline"] = eval::params_json(config.baseline);
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const tune::Candidate& c : r.search.history) {
+    candidates.push_back(
+        {{"params", eval::params_json(c.params)}, {"metrics", flight_json(c.metrics)}, {"score", c.score}});
+  }
+  j["candidates"] = candidates;
+  write_text((dir / "tune.json").string(), j.dump(1) + "\n");
+  std::string md =
+      "# lgmd tune --flights " + o.flights + "\n\n- Command: `" + command + "`\n- Each parameter set flies " +
+      std::to_string(o.runs) + " randomised runs (lgmd trials' draws) of `" + config.scenario.name +
+      "` and of its obstacle-free twin; test runs use other draws (seed " + std::to_string(config.test_seed) +
+      ")\n- Objective: `" + config.objective.text + "`, then the median least clearance\n\n";
+  if (o.runs < 20) {
+    md += "> **WARNING:** " + std::to_string(o.runs) + " runs per scenario: one run moves a rate by 1/" +
+          std::to_string(o.runs) + "; use --runs 20 or more before trusting the rates\n\n";
+  }
+  md +=
+      "| parameters | train success | train false avoids | test success | test false avoids | test median detection |\n"
+      "|---|---|---|---|---|---|\n";
+  md += "| baseline | " + rate_text(r.train_baseline.success_rate, o.runs) + " | " +
+        rate_text(r.train_baseline.false_avoid_rate, o.runs) + " | " + rate_text(r.test_baseline.success_rate, o.runs) +
+        " | " + rate_text(r.test_baseline.false_avoid_rate, o.runs) + " | " +
+        metres(r.test_baseline.median_detection_m) + " |\n";
+  md += "| tuned | " + rate_text(r.train_best.success_rate, o.runs) + " | " +
+        rate_text(r.train_best.false_avoid_rate, o.runs) + " | " + rate_text(r.test_best.success_rate, o.runs) + " | " +
+        rate_text(r.test_best.false_avoid_rate, o.runs) + " | " + metres(r.test_best.median_detection_m) + " |\n\n";
+  md += "Tuned parameters: see best.toml.\n";
+  write_text((dir / "tune.md").string(), md);
+  std::fputs(md.c_str(), stdout);
+  if (!o.quiet) {
+    std::fprintf(stderr, "lgmd tune: %zu parameter sets flown in %.1f s; wrote %s/best.toml, tune.md, tune.json\n",
+                 r.search.history.size(), clock.seconds(), o.output.c_str());
+  }
+}
+
 void run(const TuneOptions& o) {
   if (o.budget < 1) {
     throw ExitStatus(2, "--budget must be at least 1");
@@ -97,6 +205,16 @@ void run(const TuneOptions& o) {
   }
   if (o.folds < 0) {
     throw ExitStatus(2, "--folds must not be negative");
+  }
+  if (!o.flights.empty()) {
+    if (!o.manifest.empty()) {
+      throw ExitStatus(2, "give either MANIFEST or --flights SCENARIO, not both");
+    }
+    run_flights(o);
+    return;
+  }
+  if (o.manifest.empty()) {
+    throw ExitStatus(2, "MANIFEST or --flights SCENARIO is required");
   }
   tune::TuneConfig config;
   config.baseline = resolve_params(o.params);
@@ -175,8 +293,12 @@ void add_tune_command(CLI::App& app) {
   auto o = std::make_shared<TuneOptions>();
   auto* cmd = app.add_subcommand("tune", "Fit detector parameters to labelled clips (CMA-ES) with held-out metrics");
   cmd->add_option("MANIFEST", o->manifest,
-                  "CSV manifest (path,kind,collision,contact_frame) or a folder of `lgmd stimulus` clips")
-      ->required();
+                  "CSV manifest (path,kind,collision,contact_frame) or a folder of `lgmd stimulus` clips");
+  cmd->add_option("--flights", o->flights,
+                  "Tune over simulated flights of this scenario (built-in or .toml) instead of clips")
+      ->type_name("SCENARIO");
+  cmd->add_option("--runs", o->runs, "--flights: randomised runs per parameter set, of the scenario and of its twin")
+      ->capture_default_str();
   cmd->add_option("--space", o->space, "TOML file of the searched parameters and their bounds (default: see below)")
       ->type_name("FILE");
   cmd->add_option("--objective", o->objective, "Lexicographic terms: far<=X, hit, lead, far, balanced")
@@ -211,7 +333,8 @@ void add_tune_command(CLI::App& app) {
       "  T_FFI = 60   # fixed\n"
       "Examples:\n"
       "  lgmd tune ../shared/data/manifest.csv --resize 99x72 --folds 3 -o tune-shared\n"
-      "  lgmd detect clip.mp4 --resize 99x72 --params tune-shared/best.toml\n");
+      "  lgmd detect clip.mp4 --resize 99x72 --params tune-shared/best.toml\n"
+      "  lgmd tune --flights arena --runs 20 --budget 60 -j 2 -o tune-arena   (objective fav<=0.05,success)\n");
   cmd->callback([o] { run(*o); });
 }
 

@@ -78,6 +78,24 @@ TEST(TuneCli, CrossValidationWithPlots) {
   }
 }
 
+TEST(TuneCli, FlightsModeTunesOverTrialsOfTheScenarioAndItsEmptyTwin) {
+  const TempDir dir;
+  const std::string out = dir.file("fl");
+  const auto r = run_lgmd("tune --flights arena --runs 1 --budget 2 -j 2 -q -o '" + out + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("| tuned |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("WARNING:** 1 runs per scenario"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(read_file(out + "/tune.json"));
+  EXPECT_EQ(j["candidates"].size(), 2u);
+  EXPECT_EQ(j["objective"], "fav<=0.05,success");
+  EXPECT_EQ(run_lgmd("params --params '" + out + "/best.toml'").status, 0);
+  const auto empty = run_lgmd("tune --flights arena-empty --runs 1 --budget 2 -o '" + out + "'");
+  EXPECT_EQ(empty.status, 2);
+  EXPECT_EQ(lgmd::test::count_lines(empty.err), 1u) << empty.err;
+  EXPECT_NE(run_lgmd("tune --flights arena x.csv").status, 0);
+  EXPECT_NE(run_lgmd("tune").status, 0);
+}
+
 TEST(TuneCli, BadInputGivesOneLineAndNonZeroExit) {
   const TempDir dir;
   const std::string space = dir.file("space.toml");
