@@ -39,8 +39,8 @@ std::string slurp(const std::string& path) {
 
 // A dark square looming on a light background (size growing 12 % a frame after frame 40):
 // spikes and a collision near the end.
-std::string make_clip() {
-  const std::string path = kDir + "/loom.y4m";
+std::string make_clip(const std::string& dir) {
+  const std::string path = dir + "/loom.y4m";
   std::ofstream out(path, std::ios::binary);
   const int w = 99;
   const int h = 72;
@@ -119,14 +119,17 @@ int run(const std::vector<std::string>& args, const std::string& in, const std::
 class LinkCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string cmd = "mkdir -p '" + kDir + "'";
+    // One folder per test: ctest runs the tests of this file in parallel processes.
+    dir_ = dir_ + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::string cmd = "mkdir -p '" + dir_ + "'";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
-    clip_ = make_clip();
-    ASSERT_EQ(run({"detect", clip_, "-q"}, "", kDir + "/ref.csv", ""), 0);
-    ASSERT_EQ(run({"detect", clip_, "-q", "--format", "jsonl"}, "", kDir + "/ref.jsonl", ""), 0);
-    reference_ = slurp(kDir + "/ref.csv");
+    clip_ = make_clip(dir_);
+    ASSERT_EQ(run({"detect", clip_, "-q"}, "", dir_ + "/ref.csv", ""), 0);
+    ASSERT_EQ(run({"detect", clip_, "-q", "--format", "jsonl"}, "", dir_ + "/ref.jsonl", ""), 0);
+    reference_ = slurp(dir_ + "/ref.csv");
     ASSERT_TRUE(any_flag(reference_, 5)) << "the clip should make the detector see a collision";
   }
+  std::string dir_;
   std::string clip_;
   std::string reference_;
 };
@@ -160,9 +163,9 @@ TEST_F(LinkCli, DetectIntoListenThroughPseudoTerminalsReproducesDetect) {
   ASSERT_FALSE(a.name.empty());
   ASSERT_FALSE(b.name.empty());
   const pid_t listen =
-      spawn({"listen", "--serial", b.name, "--baud", "115200"}, "", kDir + "/pty.csv", kDir + "/pty.err");
+      spawn({"listen", "--serial", b.name, "--baud", "115200"}, "", dir_ + "/pty.csv", dir_ + "/pty.err");
   const pid_t detect = spawn({"detect", clip_, "-q", "--serial", a.name, "--baud", "115200", "-o", "/dev/null"}, "", "",
-                             kDir + "/detect.err");
+                             dir_ + "/detect.err");
   // The null-modem cable: every byte from a's master goes to b's master.
   std::size_t relayed = 0;
   bool detect_done = false;
@@ -199,13 +202,13 @@ TEST_F(LinkCli, DetectIntoListenThroughPseudoTerminalsReproducesDetect) {
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ::close(b.master);
   b.master = -1;
-  EXPECT_EQ(detect_status, 0) << slurp(kDir + "/detect.err");
-  EXPECT_EQ(wait_for(listen), 0) << slurp(kDir + "/pty.err");
+  EXPECT_EQ(detect_status, 0) << slurp(dir_ + "/detect.err");
+  EXPECT_EQ(wait_for(listen), 0) << slurp(dir_ + "/pty.err");
   // 90 results of 38 bytes and 25-byte status frames (start, end, one per second if it was slow).
   EXPECT_GE(relayed, 90U * 38U + 2U * 25U);
   EXPECT_EQ((relayed - 90U * 38U) % 25U, 0U);
-  EXPECT_EQ(slurp(kDir + "/pty.csv"), reference_);
-  const std::string err = slurp(kDir + "/pty.err");
+  EXPECT_EQ(slurp(dir_ + "/pty.csv"), reference_);
+  const std::string err = slurp(dir_ + "/pty.err");
   EXPECT_NE(err.find("lgmd listen: 90 records, "), std::string::npos) << err;
   EXPECT_NE(err.find(" status frames (last: stopped, 90 frames, "), std::string::npos) << err;
   EXPECT_NE(err.find("; 0 lost frames, 0 garbage bytes, 0 bad CRC, 0 bad length, 0 bad version, 0 unknown id, "
@@ -215,12 +218,12 @@ TEST_F(LinkCli, DetectIntoListenThroughPseudoTerminalsReproducesDetect) {
 }
 
 TEST_F(LinkCli, FileAndStdinStreamsWithGarbageReproduceDetect) {
-  const std::string frames = kDir + "/frames.bin";
+  const std::string frames = dir_ + "/frames.bin";
   ASSERT_EQ(run({"detect", clip_, "-q", "--serial", frames, "-o", "/dev/null"}, "", "", ""), 0);
-  ASSERT_EQ(run({"listen", "--serial", frames}, "", kDir + "/file.csv", kDir + "/file.err"), 0);
-  EXPECT_EQ(slurp(kDir + "/file.csv"), reference_);
-  ASSERT_EQ(run({"listen", "--serial", "-", "--format", "jsonl"}, frames, kDir + "/stdin.jsonl", ""), 0);
-  EXPECT_EQ(slurp(kDir + "/stdin.jsonl"), slurp(kDir + "/ref.jsonl"));
+  ASSERT_EQ(run({"listen", "--serial", frames}, "", dir_ + "/file.csv", dir_ + "/file.err"), 0);
+  EXPECT_EQ(slurp(dir_ + "/file.csv"), reference_);
+  ASSERT_EQ(run({"listen", "--serial", "-", "--format", "jsonl"}, frames, dir_ + "/stdin.jsonl", ""), 0);
+  EXPECT_EQ(slurp(dir_ + "/stdin.jsonl"), slurp(dir_ + "/ref.jsonl"));
   // Noise on the line: garbage in front, one frame corrupted, a frame cut out, a cut tail.
   std::string bytes = slurp(frames);
   ASSERT_GE(bytes.size(), 90U * 38U + 2U * 25U);
@@ -230,10 +233,10 @@ TEST_F(LinkCli, FileAndStdinStreamsWithGarbageReproduceDetect) {
   corrupt[20] = static_cast<char>(corrupt[20] ^ 1);
   noisy += corrupt + bytes.substr(25 + 12 * 38, 38 * 70) + bytes.substr(25 + 82 * 38, 20);
   {
-    std::ofstream out(kDir + "/noisy.bin", std::ios::binary);
+    std::ofstream out(dir_ + "/noisy.bin", std::ios::binary);
     out << noisy;
   }
-  ASSERT_EQ(run({"listen", "--serial", kDir + "/noisy.bin"}, "", kDir + "/noisy.csv", kDir + "/noisy.err"), 0);
+  ASSERT_EQ(run({"listen", "--serial", dir_ + "/noisy.bin"}, "", dir_ + "/noisy.csv", dir_ + "/noisy.err"), 0);
   // Records 0-9 and 12-81 survive; 10 (corrupt) and 11 (cut) are lost, 82 is truncated.
   std::istringstream ref(reference_);
   std::string line;
@@ -243,8 +246,8 @@ TEST_F(LinkCli, FileAndStdinStreamsWithGarbageReproduceDetect) {
       expected += line + "\n";
     }
   }
-  EXPECT_EQ(slurp(kDir + "/noisy.csv"), expected);
-  const std::string err = slurp(kDir + "/noisy.err");
+  EXPECT_EQ(slurp(dir_ + "/noisy.csv"), expected);
+  const std::string err = slurp(dir_ + "/noisy.err");
   EXPECT_NE(err.find("lgmd listen: 80 records, 1 status frames"), std::string::npos) << err;
   EXPECT_NE(err.find("2 lost frames"), std::string::npos) << err;
   EXPECT_NE(err.find("1 bad CRC"), std::string::npos) << err;
@@ -252,15 +255,15 @@ TEST_F(LinkCli, FileAndStdinStreamsWithGarbageReproduceDetect) {
 }
 
 TEST_F(LinkCli, BadDevicesAndAddressesGiveOneLineErrors) {
-  EXPECT_EQ(run({"listen", "--serial", "/dev/ttyLGMD-missing"}, "", "/dev/null", kDir + "/e1"), 1);
-  EXPECT_EQ(slurp(kDir + "/e1"), "lgmd: error: /dev/ttyLGMD-missing: no such device or file\n");
-  EXPECT_EQ(run({"detect", clip_, "-q", "--serial", "/dev/null"}, "", "/dev/null", kDir + "/e2"), 1);
-  EXPECT_EQ(slurp(kDir + "/e2"), "lgmd: error: /dev/null: not a serial port (a tty was expected)\n");
+  EXPECT_EQ(run({"listen", "--serial", "/dev/ttyLGMD-missing"}, "", "/dev/null", dir_ + "/e1"), 1);
+  EXPECT_EQ(slurp(dir_ + "/e1"), "lgmd: error: /dev/ttyLGMD-missing: no such device or file\n");
+  EXPECT_EQ(run({"detect", clip_, "-q", "--serial", "/dev/null"}, "", "/dev/null", dir_ + "/e2"), 1);
+  EXPECT_EQ(slurp(dir_ + "/e2"), "lgmd: error: /dev/null: not a serial port (a tty was expected)\n");
   PtyPair a;
-  EXPECT_EQ(run({"detect", clip_, "-q", "--serial", a.name, "--baud", "1234"}, "", "/dev/null", kDir + "/e3"), 1);
-  EXPECT_NE(slurp(kDir + "/e3").find(": unsupported baud rate 1234 (use one of 9600, "), std::string::npos);
-  EXPECT_EQ(run({"detect", clip_, "-q", "--mavlink", "udp:127.0.0.1"}, "", "/dev/null", kDir + "/e4"), 1);
-  EXPECT_EQ(slurp(kDir + "/e4"), "lgmd: error: 'udp:127.0.0.1': expected udp:HOST:PORT, e.g. udp:127.0.0.1:14550\n");
+  EXPECT_EQ(run({"detect", clip_, "-q", "--serial", a.name, "--baud", "1234"}, "", "/dev/null", dir_ + "/e3"), 1);
+  EXPECT_NE(slurp(dir_ + "/e3").find(": unsupported baud rate 1234 (use one of 9600, "), std::string::npos);
+  EXPECT_EQ(run({"detect", clip_, "-q", "--mavlink", "udp:127.0.0.1"}, "", "/dev/null", dir_ + "/e4"), 1);
+  EXPECT_EQ(slurp(dir_ + "/e4"), "lgmd: error: 'udp:127.0.0.1': expected udp:HOST:PORT, e.g. udp:127.0.0.1:14550\n");
 }
 
 // node-mavlink, installed by script/setup.d/link-node-mavlink. Missing is a failure in CI.
@@ -290,10 +293,10 @@ std::string exact(double v) {
 // Every message our encoder writes, with edge values, checked field by field by node-mavlink.
 TEST(NodeMavlink, ParsesEveryMessageOfTheEncoderWithoutCrcErrors) {
   REQUIRE_NODE_MAVLINK();
-  ASSERT_EQ(std::system(("mkdir -p '" + kDir + "'").c_str()), 0);
+  ASSERT_EQ(std::system(("mkdir -p '" + kDir + "/node-file'").c_str()), 0);
   namespace mav = lgmd::link::mavlink;
-  std::ofstream bin(kDir + "/mavlink.bin", std::ios::binary);
-  std::ofstream expected(kDir + "/mavlink.jsonl");
+  std::ofstream bin(kDir + "/node-file/mavlink.bin", std::ios::binary);
+  std::ofstream expected(kDir + "/node-file/mavlink.jsonl");
   std::uint8_t out[mav::kMaxOwnPacket];
   const std::uint8_t system_id = 42;
   const std::uint8_t component_id = mav::kComponentOnboardComputer;
@@ -347,21 +350,21 @@ TEST(NodeMavlink, ParsesEveryMessageOfTheEncoderWithoutCrcErrors) {
   }
   bin.close();
   expected.close();
-  const int status =
-      wait_for(spawn_program("node", {kNodeDir + "/check.cjs", "file", kDir + "/mavlink.bin", kDir + "/mavlink.jsonl"},
-                             "", kDir + "/node-file.out", kDir + "/node-file.err"));
-  EXPECT_EQ(status, 0) << slurp(kDir + "/node-file.err");
-  EXPECT_EQ(slurp(kDir + "/node-file.out"),
+  const int status = wait_for(spawn_program(
+      "node", {kNodeDir + "/check.cjs", "file", kDir + "/node-file/mavlink.bin", kDir + "/node-file/mavlink.jsonl"}, "",
+      kDir + "/node-file/node-file.out", kDir + "/node-file/node-file.err"));
+  EXPECT_EQ(status, 0) << slurp(kDir + "/node-file/node-file.err");
+  EXPECT_EQ(slurp(kDir + "/node-file/node-file.out"),
             "node-mavlink: 300 packets (file), 0 CRC errors, 0 unknown, 0 mismatches\n");
 }
 
 // lgmd detect --mavlink to a UDP socket node-mavlink listens on.
 TEST_F(LinkCli, NodeMavlinkDecodesTheUdpStreamOfDetect) {
   REQUIRE_NODE_MAVLINK();
-  const std::string out = kDir + "/node-udp.out";
+  const std::string out = dir_ + "/node-udp.out";
   std::remove(out.c_str());
-  const pid_t node = spawn_program("node", {kNodeDir + "/check.cjs", "udp", kDir + "/ref.csv", "3", "191"}, "", out,
-                                   kDir + "/node-udp.err");
+  const pid_t node = spawn_program("node", {kNodeDir + "/check.cjs", "udp", dir_ + "/ref.csv", "3", "191"}, "", out,
+                                   dir_ + "/node-udp.err");
   std::string port;
   for (int i = 0; i < 200 && port.empty(); ++i) {  // node prints "port N" once it is bound
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
@@ -370,16 +373,16 @@ TEST_F(LinkCli, NodeMavlinkDecodesTheUdpStreamOfDetect) {
       port = text.substr(5, text.find('\n') - 5);
     }
   }
-  ASSERT_FALSE(port.empty()) << slurp(kDir + "/node-udp.err");
+  ASSERT_FALSE(port.empty()) << slurp(dir_ + "/node-udp.err");
   const std::string address = "udp:127.0.0.1:" + port;
   EXPECT_EQ(run({"detect", clip_, "-q", "--mavlink", address, "--mavlink-sysid", "3", "-o", "/dev/null"}, "", "",
-                kDir + "/detect-udp.err"),
+                dir_ + "/detect-udp.err"),
             0)
-      << slurp(kDir + "/detect-udp.err");
+      << slurp(dir_ + "/detect-udp.err");
   lgmd::link::UdpSender end(address);
   const std::uint8_t text[] = {'E', 'N', 'D'};
   end.send(text);
-  EXPECT_EQ(wait_for(node), 0) << slurp(kDir + "/node-udp.err");
+  EXPECT_EQ(wait_for(node), 0) << slurp(dir_ + "/node-udp.err");
   EXPECT_NE(slurp(out).find(" CRC errors"), std::string::npos);
   EXPECT_NE(slurp(out).find("(udp, 90 datagrams, "), std::string::npos) << slurp(out);
   EXPECT_NE(slurp(out).find(", 0 CRC errors, 0 unknown, 0 mismatches"), std::string::npos) << slurp(out);
