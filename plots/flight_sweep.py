@@ -50,6 +50,7 @@ def main():
                "success_rate": arena["success_rate"], "collision_rate": arena["collision_rate"],
                "arena_false_avoid_rate": arena["false_avoid_rate"],
                "false_avoid_rate": empty["false_avoid_rate"],
+               "detections": arena["detections"], "mean_avoids": arena["mean_avoids"],
                "detection_median_m": arena["detection_distance_m"]["median"],
                "detection_p10_m": arena["detection_distance_m"]["p10"],
                "ttc_median_s": arena["ttc_at_detection_s"]["median"],
@@ -63,14 +64,15 @@ def main():
         handle.write("Closed-loop sweep: %d randomised runs per scenario, base seed %d (`lgmd trials --seed %d`).\n\n"
                      % (args.runs, args.seed, args.seed))
         handle.write("| config | --set | arena success | arena collisions | arena false avoids | "
-                     "arena-empty false avoids | detection median (p10), m | ttc median, s | min clearance, m |\n")
-        handle.write("|---|---|---|---|---|---|---|---|---|\n")
+                     "arena-empty false avoids | runs with a detection | detection median (p10), m | ttc median, s | "
+                     "min clearance, m | avoids per run |\n")
+        handle.write("|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
-            handle.write("| %s%s | %s | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.2f (%.2f) | %.2f | %.2f |\n" % (
+            handle.write("| %s%s | %s | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %d | %.2f (%.2f) | %.2f | %.2f | %.2f |\n" % (
                 r["label"], " (shipped)" if r["shipped"] else "", " ".join(r["sets"]) or "(scenario file)",
                 100 * r["success_rate"], 100 * r["collision_rate"], 100 * r["arena_false_avoid_rate"],
-                100 * r["false_avoid_rate"], r["detection_median_m"], r["detection_p10_m"], r["ttc_median_s"],
-                r["min_clearance_m"]))
+                100 * r["false_avoid_rate"], r["detections"], r["detection_median_m"], r["detection_p10_m"],
+                r["ttc_median_s"], r["min_clearance_m"], r["mean_avoids"]))
     spec = {"title": "Detector and scheduler settings in closed loop (%d runs each)" % args.runs, "dpi": 110,
             "outputs": [os.path.join(args.out, "tuning.png")], "points": rows}
     spec_path = os.path.join(args.out, "tuning_spec.json")
