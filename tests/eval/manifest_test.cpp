@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 
@@ -75,9 +77,10 @@ TEST(Manifest, LoadsTheSharedManifestRelativeToItsFolder) {
 }
 
 TEST(StimulusFolder, FindsSidecarsInNameOrderAndSkipsOtherJson) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "lgmd_eval_folder";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  // A folder of its own: other test runs may use the temporary folder at the same time.
+  std::string pattern = (fs::temp_directory_path() / "lgmd_eval_folder-XXXXXX").string();
+  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+  const fs::path dir = pattern;
   std::ofstream(dir / "b.json")
       << R"({"format":"lgmd-stimulus","kind":"approach","contact_frame":30,"collision":true,"seed":4})";
   std::ofstream(dir / "a.json")

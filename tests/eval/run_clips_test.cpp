@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 
@@ -32,9 +34,10 @@ void write_stimulus(const stimulus::StimulusOptions& options, const fs::path& y4
 class RunClips : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / "lgmd_run_clips";
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    // A folder of its own: ctest runs tests in parallel, and other builds may run at the same time.
+    std::string pattern = (fs::temp_directory_path() / "lgmd_run_clips-XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
     stimulus::StimulusOptions approach;
     approach.kind = stimulus::Kind::approach;
     approach.distance = 2.0;
@@ -50,6 +53,10 @@ class RunClips : public ::testing::Test {
     grating.frames = 20;
     grating.drift_px = 8.0;
     write_stimulus(grating, dir_ / "grating.y4m");
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
   }
   fs::path dir_;
 };
