@@ -31,8 +31,8 @@ BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime(
 
 // A 60 s flight: the arena route there and back with a 40 s hover at the far end, cut off at 60 s.
 void BM_Flight60s(benchmark::State& state) {
-  const Scenario sc = load_scenario(state.range(0) == 0 ? "arena" : "arena-empty",
-                                    {"duration_s=60", "turn_hover_s=40"});
+  const Scenario sc =
+      load_scenario(state.range(0) == 0 ? "arena" : "arena-empty", {"duration_s=60", "turn_hover_s=40"});
   double sim_seconds = 0.0;
   for (auto _ : state) {
     const FlightResult r = fly(sc);

@@ -236,8 +236,7 @@ void add_fly_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("fly", "Fly one closed-loop simulated flight (quadcopter, camera, LGMD, link)");
   std::string names;
   for (const std::string& n : sim::builtin_scenario_names()) names += (names.empty() ? "" : ", ") + n;
-  cmd->add_option("SCENARIO", o->scenario, "Built-in scenario (" + names + ") or a scenario .toml file")
-      ->required();
+  cmd->add_option("SCENARIO", o->scenario, "Built-in scenario (" + names + ") or a scenario .toml file")->required();
   cmd->add_option("--seed", o->seed, "Seed of the flight's noise (default: the scenario's)");
   cmd->add_option("--set", o->sets,
                   "Override a scenario value: KEY=VALUE with a dotted KEY (obstacle.center=[5,3.2], "

@@ -277,7 +277,8 @@ void add_trials_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("trials", "Monte Carlo flights over randomised variants of a scenario");
   cmd->add_option("SCENARIO", o->scenario, "Built-in scenario (arena, arena-empty) or a scenario .toml file");
   cmd->add_option("--runs", o->runs, "Number of runs in the whole sweep")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "Base seed; run i's seed is derived from (seed, i) only (default: the scenario's)");
+  cmd->add_option("--seed", o->seed,
+                  "Base seed; run i's seed is derived from (seed, i) only (default: the scenario's)");
   cmd->add_option("-j,--jobs", o->jobs, "Runs flown in parallel, one per thread (0 = one per hardware thread)")
       ->capture_default_str();
   cmd->add_option("--shard", o->shard, "Fly only the K-th of M equal slices of the runs (for batch systems)")

@@ -38,9 +38,7 @@ inline double shade(const Texture& t, double u, double v, double footprint, std:
   const std::int64_t cv = floor_cell(v * inv_cell);
   double raw = 0.0;
   switch (t.kind) {
-    case Texture::Kind::checker:
-      raw = ((cu + cv) & 1) != 0 ? t.high : t.low;
-      break;
+    case Texture::Kind::checker: raw = ((cu + cv) & 1) != 0 ? t.high : t.low; break;
     case Texture::Kind::stripes: raw = (cu & 1) != 0 ? t.high : t.low; break;
     case Texture::Kind::tiles: {
       const std::uint32_t h = hash3(cu, cv, t.seed * 0x27D4EB2Fu + face);

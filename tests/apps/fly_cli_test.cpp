@@ -19,7 +19,9 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-json read_json(const std::string& path) { return json::parse(read_file(path)); }
+json read_json(const std::string& path) {
+  return json::parse(read_file(path));
+}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -58,8 +60,8 @@ bool is_one_line_error(const CommandResult& r) {
 TEST(FlyCli, ArenaAvoidsTheBoxAndWritesEveryFile) {
   const TempDir dir;
   const bool plots = have_matplotlib();
-  const CommandResult r = run_lgmd("fly arena --set route.round_trip=false -o '" + dir.file("out") + "'" +
-                                   (plots ? "" : " --no-plot"));
+  const CommandResult r =
+      run_lgmd("fly arena --set route.round_trip=false -o '" + dir.file("out") + "'" + (plots ? "" : " --no-plot"));
   ASSERT_EQ(r.status, 0) << r.err;
   const json s = read_json(dir.file("out/summary.json"));
   EXPECT_FALSE(s.at("collided").get<bool>());
@@ -195,14 +197,13 @@ TEST(TrialsCli, MergedShardsEqualOneFullRun) {
   EXPECT_EQ(stats_of(read_json(dir.file("full/summary.json"))), stats_of(read_json(dir.file("merged/summary.json"))));
 
   // The same shard twice, or shards of a different sweep, are refused.
-  EXPECT_TRUE(is_one_line_error(run_lgmd("trials --merge '" + dir.file("s1") + "' '" + dir.file("s1") + "' -o '" +
-                                         dir.file("twice") + "'")));
-  ASSERT_EQ(run_lgmd("trials arena --runs 4 --seed 10 --set duration_s=6 -q --shard 2/3 -o '" + dir.file("other") +
-                     "'")
+  EXPECT_TRUE(is_one_line_error(
+      run_lgmd("trials --merge '" + dir.file("s1") + "' '" + dir.file("s1") + "' -o '" + dir.file("twice") + "'")));
+  ASSERT_EQ(run_lgmd("trials arena --runs 4 --seed 10 --set duration_s=6 -q --shard 2/3 -o '" + dir.file("other") + "'")
                 .status,
             0);
-  EXPECT_TRUE(is_one_line_error(run_lgmd("trials --merge '" + dir.file("s1") + "' '" + dir.file("other") + "' -o '" +
-                                         dir.file("mixed") + "'")));
+  EXPECT_TRUE(is_one_line_error(
+      run_lgmd("trials --merge '" + dir.file("s1") + "' '" + dir.file("other") + "' -o '" + dir.file("mixed") + "'")));
 }
 
 TEST(TrialsCli, SummaryCountsHandComputedFromRuns) {

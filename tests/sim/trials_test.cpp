@@ -95,10 +95,9 @@ TrialOutcome outcome(std::uint64_t index, bool success, bool collided, bool fals
 }
 
 TEST(Trials, SummaryOfHandMadeRuns) {
-  std::vector<TrialOutcome> runs = {outcome(0, true, false, false, 1.0, 1.0, 0.5),
-                                    outcome(1, true, false, true, 2.0, 2.0, 0.7),
-                                    outcome(2, false, true, false, -1.0, -1.0, -0.01),
-                                    outcome(3, true, false, false, 3.0, -1.0, 0.9)};
+  std::vector<TrialOutcome> runs = {
+      outcome(0, true, false, false, 1.0, 1.0, 0.5), outcome(1, true, false, true, 2.0, 2.0, 0.7),
+      outcome(2, false, true, false, -1.0, -1.0, -0.01), outcome(3, true, false, false, 3.0, -1.0, 0.9)};
   const TrialsStats st = summarise(runs);
   EXPECT_EQ(st.runs, 4u);
   EXPECT_DOUBLE_EQ(st.success_rate, 0.75);
