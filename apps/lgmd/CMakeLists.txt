@@ -13,7 +13,6 @@ add_executable(lgmd
   plot_command.cpp
   layers_command.cpp
   tune_command.cpp
-  tune_command.cpp
   fly_command.cpp
   trials_command.cpp
   param_options.cpp
@@ -22,6 +21,5 @@ add_executable(lgmd
 target_compile_definitions(lgmd PRIVATE LGMD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lgmd PRIVATE lgmd_link_host lgmd_io lgmd_core CLI11::CLI11 lgmd_warnings)
 target_link_libraries(lgmd PRIVATE lgmd_eval lgmd_stimulus)
-target_link_libraries(lgmd PRIVATE lgmd_tune)
 target_link_libraries(lgmd PRIVATE lgmd_tune)
 target_link_libraries(lgmd PRIVATE lgmd_sim)

@@ -15,7 +15,6 @@ void add_plot_command(CLI::App& app);
 void add_layers_command(CLI::App& app);
 void add_listen_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
-void add_tune_command(CLI::App& app);
 void add_fly_command(CLI::App& app);
 void add_trials_command(CLI::App& app);
 
