@@ -8,6 +8,7 @@
 
 #include "board.hpp"
 #include "lgmd/core/integer_detector.hpp"
+#include "lgmd/link/protocol.hpp"
 
 namespace lgmd::fw {
 
@@ -124,9 +125,6 @@ Expected<Size> board_start(int /*argc*/, char** /*argv*/) {
   reg(kSysTick + 0x08) = 0;
   reg(kSysTick + 0x00) = 7u;  // processor clock, interrupt, enable
   usart_start();
-  static const char kHeader[] = "frame,K,kappa,ffi,spike,collision,ffi_alarm,command\n";
-  std::memcpy(g_tx, kHeader, sizeof kHeader - 1);
-  usart_send(sizeof kHeader - 1);
   camera_capture_start();
   return kSize;
 }
@@ -141,10 +139,13 @@ Expected<bool> board_next_frame(FrameView& frame) {
   return true;  // a camera never ends
 }
 
+// The flight controller gets each record as a link frame (docs/link-protocol.md), as in the paper's USART.
 void board_publish(const Record& record) {
+  static link::Encoder encoder;
+  static_assert(sizeof g_tx >= link::kMaxFrame);
   while (g_tx_busy) {
   }
-  usart_send(format_integer_record_csv(record, g_tx, sizeof g_tx));
+  usart_send(encoder.encode(record, {reinterpret_cast<std::uint8_t*>(g_tx), sizeof g_tx}));
 }
 
 void board_finish(int /*status*/, const char* message) {
