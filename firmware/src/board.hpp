@@ -2,6 +2,7 @@
 // board_qemu.cpp: frames from a Y4M file by semihosting, CSV records to semihosting stdout.
 // board_stm32f407.cpp: OV7670 frames by DCMI + DMA, records to a USART by DMA.
 // board_host.cpp: the QEMU board's behaviour on a host (stdio), to compare against.
+// The QEMU and host boards share their clip reading and CSV output (clip_board.hpp).
 #pragma once
 
 #include <cstdint>

@@ -5,16 +5,13 @@
 #include <cstdlib>
 
 #include "board.hpp"
-#include "record_output.hpp"
-#include "y4m_stream.hpp"
+#include "clip_board.hpp"
 
 namespace lgmd::fw {
 
 namespace {
 
 std::FILE* g_input = nullptr;
-std::uint8_t g_luma[99 * 72];
-Size g_size{};
 
 std::size_t read_input(void* /*context*/, std::uint8_t* buf, std::size_t len) {
   return std::fread(buf, 1, len, g_input);
@@ -24,8 +21,7 @@ bool write_stdout(const char* text, std::size_t len) {
   return std::fwrite(text, 1, len, stdout) == len;
 }
 
-Y4mStream g_stream(read_input, nullptr);
-CsvOutput g_csv(write_stdout);
+ClipBoard g_clip(read_input, write_stdout);
 
 }  // namespace
 
@@ -37,32 +33,19 @@ Expected<Size> board_start(int argc, char** argv) {
   if (g_input == nullptr) {
     return Error{"input", "cannot open the file named on the command line"};
   }
-  Expected<Size> size = g_stream.open();
-  if (!size) {
-    return size;
-  }
-  if (static_cast<std::size_t>(size->width) * static_cast<std::size_t>(size->height) > sizeof g_luma) {
-    return Error{"frame size", "is too large for the firmware's 99x72 buffers"};
-  }
-  g_size = *size;
-  g_csv.header();
-  return size;
+  return g_clip.open();
 }
 
 Expected<bool> board_next_frame(FrameView& frame) {
-  Expected<bool> got = g_stream.next(g_luma, sizeof g_luma);
-  if (got && *got) {
-    frame = FrameView::gray(g_luma, g_size);
-  }
-  return got;
+  return g_clip.next_frame(frame);
 }
 
 void board_publish(const Record& record) {
-  g_csv.record(record);
+  g_clip.publish(record);
 }
 
 void board_finish(int status, const char* message) {
-  const bool written = g_csv.flush() && std::fflush(stdout) == 0;
+  const bool written = g_clip.flush() && std::fflush(stdout) == 0;
   if (message != nullptr || !written) {
     std::fprintf(stderr, "lgmd-firmware: error: %s\n", message != nullptr ? message : "output: cannot write records");
     if (status == kOk) {

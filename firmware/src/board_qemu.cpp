@@ -4,9 +4,8 @@
 #include <cstring>
 
 #include "board.hpp"
-#include "record_output.hpp"
+#include "clip_board.hpp"
 #include "semihosting.h"
-#include "y4m_stream.hpp"
 
 namespace lgmd::fw {
 
@@ -14,8 +13,6 @@ namespace {
 
 int g_input = -1;
 int g_stdout = -1;
-std::uint8_t g_luma[99 * 72];
-Size g_size{};
 
 std::size_t read_input(void* /*context*/, std::uint8_t* buf, std::size_t len) {
   return sh_read(g_input, buf, len);
@@ -25,8 +22,7 @@ bool write_stdout(const char* text, std::size_t len) {
   return sh_write(g_stdout, text, len) == 0;
 }
 
-Y4mStream g_stream(read_input, nullptr);
-CsvOutput g_csv(write_stdout);
+ClipBoard g_clip(read_input, write_stdout);
 
 bool g_stats = false;  // "--stats" after the clip: report the stack high-water mark on stderr
 
@@ -71,32 +67,19 @@ Expected<Size> board_start(int /*argc*/, char** /*argv*/) {
   if (g_input < 0) {
     return Error{"input", "cannot open the file named by -append"};
   }
-  Expected<Size> size = g_stream.open();
-  if (!size) {
-    return size;
-  }
-  if (static_cast<std::size_t>(size->width) * static_cast<std::size_t>(size->height) > sizeof g_luma) {
-    return Error{"frame size", "is too large for the firmware's 99x72 buffers"};
-  }
-  g_size = *size;
-  g_csv.header();
-  return size;
+  return g_clip.open();
 }
 
 Expected<bool> board_next_frame(FrameView& frame) {
-  Expected<bool> got = g_stream.next(g_luma, sizeof g_luma);
-  if (got && *got) {
-    frame = FrameView::gray(g_luma, g_size);
-  }
-  return got;
+  return g_clip.next_frame(frame);
 }
 
 void board_publish(const Record& record) {
-  g_csv.record(record);
+  g_clip.publish(record);
 }
 
 void board_finish(int status, const char* message) {
-  const bool written = g_csv.flush();
+  const bool written = g_clip.flush();
   if (g_stats) {
     const int err = sh_open_console(1);
     sh_write(err, "lgmd-firmware: stack bytes used: ", 33);
