@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-
 #include <filesystem>
 #include <fstream>
+
+#include "support/temp_dir.hpp"
 
 namespace lgmd::eval {
 namespace {
@@ -77,10 +77,8 @@ TEST(Manifest, LoadsTheSharedManifestRelativeToItsFolder) {
 }
 
 TEST(StimulusFolder, FindsSidecarsInNameOrderAndSkipsOtherJson) {
-  // A folder of its own: other test runs may use the temporary folder at the same time.
-  std::string pattern = (fs::temp_directory_path() / "lgmd_eval_folder-XXXXXX").string();
-  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-  const fs::path dir = pattern;
+  const test::TempDir tmp;  // a folder of its own: other test runs may use the temporary folder at the same time
+  const fs::path& dir = tmp.path();
   std::ofstream(dir / "b.json")
       << R"({"format":"lgmd-stimulus","kind":"approach","contact_frame":30,"collision":true,"seed":4})";
   std::ofstream(dir / "a.json")

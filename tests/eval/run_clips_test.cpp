@@ -3,8 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-
 #include <filesystem>
 #include <fstream>
 
@@ -13,6 +11,7 @@
 #include "lgmd/io/y4m.hpp"
 #include "lgmd/stimulus/sidecar.hpp"
 #include "lgmd/stimulus/stimulus.hpp"
+#include "support/temp_dir.hpp"
 
 namespace lgmd::eval {
 namespace {
@@ -34,10 +33,6 @@ void write_stimulus(const stimulus::StimulusOptions& options, const fs::path& y4
 class RunClips : public ::testing::Test {
  protected:
   void SetUp() override {
-    // A folder of its own: ctest runs tests in parallel, and other builds may run at the same time.
-    std::string pattern = (fs::temp_directory_path() / "lgmd_run_clips-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
     stimulus::StimulusOptions approach;
     approach.kind = stimulus::Kind::approach;
     approach.distance = 2.0;
@@ -54,11 +49,9 @@ class RunClips : public ::testing::Test {
     grating.drift_px = 8.0;
     write_stimulus(grating, dir_ / "grating.y4m");
   }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path dir_;
+  // A folder of its own: ctest runs tests in parallel, and other builds may run at the same time.
+  const test::TempDir tmp_;
+  const fs::path& dir_ = tmp_.path();
 };
 
 TEST_F(RunClips, ResultsDoNotDependOnThreadCount) {

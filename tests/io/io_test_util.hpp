@@ -1,8 +1,7 @@
-// Helpers for the io tests: a private temporary folder, byte files, and reading a whole source.
+// Helpers for the io tests: a temporary folder (support/temp_dir.hpp), byte files, reading a whole source.
 #pragma once
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -12,37 +11,13 @@
 #include <vector>
 
 #include "lgmd/io/frame_source.hpp"
+#include "support/temp_dir.hpp"
 
 namespace lgmd::io::test {
 
 using Bytes = std::vector<std::uint8_t>;
 
-/// A fresh folder under the system temp dir, removed with everything in it at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("lgmd-io-") + (info ? info->test_suite_name() : "x") + "-" +
-                       (info ? info->name() : "x") + "-" + std::to_string(::getpid());
-    for (auto& c : name) {
-      if (c == '/') c = '_';
-    }
-    path_ = std::filesystem::temp_directory_path() / name;
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
-  [[nodiscard]] std::string str() const { return path_.string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using lgmd::test::TempDir;
 
 inline void write_file(const std::string& path, const Bytes& bytes) {
   std::ofstream out(path, std::ios::binary);
