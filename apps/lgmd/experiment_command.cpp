@@ -15,11 +15,11 @@
 #include "lgmd/eval/parallel.hpp"
 #include "lgmd/eval/plotting.hpp"
 #include "lgmd/eval/report.hpp"
-#include "lgmd/io/record_format.hpp"
 #include "lgmd/io/y4m.hpp"
 #include "lgmd/stimulus/sidecar.hpp"
 #include "lgmd/stimulus/stimulus.hpp"
 #include "param_options.hpp"
+#include "records_file.hpp"
 #include "stopwatch.hpp"
 
 namespace lgmd::cli {
@@ -182,19 +182,6 @@ Outcome run_case(const Case& c, const Params& params, const std::string& clip_pa
   return out;
 }
 
-void write_records(const std::string& path, const std::vector<Record>& records) {
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  if (file == nullptr) {
-    throw ExitStatus(1, path + ": cannot create");
-  }
-  io::RecordWriter writer(file, io::RecordFormat::csv);
-  for (const Record& r : records) {
-    writer.write(r);
-  }
-  writer.flush();
-  std::fclose(file);
-}
-
 // `value` with `digits` decimals.
 std::string fmt(int digits, double value) {
   char text[64];
@@ -252,7 +239,7 @@ void run(const ExperimentOptions& o) {
     outcomes[k] = run_case(cases[k], params, clip);
   });
   for (std::size_t k = 0; k < cases.size(); ++k) {
-    write_records((dir / "records" / (cases[k].id + ".csv")).string(), outcomes[k].records);
+    write_records_csv((dir / "records" / (cases[k].id + ".csv")).string(), outcomes[k].records);
     std::ofstream((dir / "records" / (cases[k].id + ".json")).string())
         << stimulus::sidecar_json(stimulus::Stimulus(cases[k].stimulus)).dump(1) << '\n';
   }

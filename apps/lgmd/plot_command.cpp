@@ -10,6 +10,7 @@
 #include "lgmd/eval/plotting.hpp"
 #include "lgmd/io/record_format.hpp"
 #include "param_options.hpp"
+#include "records_file.hpp"
 
 namespace lgmd::cli {
 
@@ -49,18 +50,7 @@ void run(const PlotOptions& o) {
   }
   const eval::ScratchDir scratch;
   const std::string csv = scratch.file("records.csv");
-  std::FILE* file = std::fopen(csv.c_str(), "wb");
-  if (file == nullptr) {
-    throw ExitStatus(1, csv + ": cannot create");
-  }
-  {
-    io::RecordWriter writer(file, io::RecordFormat::csv);
-    for (const Record& r : records) {
-      writer.write(r);
-    }
-    writer.flush();
-  }
-  std::fclose(file);
+  write_records_csv(csv, records);
   plot.panels.push_back({csv, fs::path(o.records).filename().string(), o.contact});
   eval::plot_records(plot, scratch.file("spec.json"));
   for (const std::string& path : plot.outputs) {
