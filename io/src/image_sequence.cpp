@@ -1,4 +1,5 @@
-// PGM/PNG/PPM image sequences through OpenCV imgcodecs: a folder (sorted by name), a printf pattern, or one file.
+// PGM/PNG/PPM image sequences: a folder (sorted by name), a printf pattern, or one file. PNG goes through OpenCV
+// imgcodecs in the OpenCV plugin, loaded on the first PNG.
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -8,10 +9,9 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
-#include <opencv2/imgcodecs.hpp>
 
-#include "gray.hpp"
 #include "image_formats.hpp"
+#include "opencv_backend.hpp"
 #include "sources.hpp"
 
 namespace lgmd::io::detail {
@@ -90,7 +90,6 @@ class ImageSequence final : public FrameSource {
   /// `path_of(i)` is the file of frame i, or "" after the last frame.
   ImageSequence(std::string name, std::function<std::string(std::int64_t)> path_of, std::optional<std::int64_t> frames)
       : path_of_(std::move(path_of)) {
-    quiet_opencv_log();
     info_.name = std::move(name);
     info_.frames = frames;
     // Decode the first image now: it fixes the stream's size, and a bad first file fails at open.
@@ -142,16 +141,10 @@ class ImageSequence final : public FrameSource {
         break;
       case ImageKind::other: throw frame_error(path, next_, "not a PGM, PPM or PNG image");
     }
-    try {
-      // IMREAD_ANYCOLOR: 8-bit gray stays gray; colour (alpha dropped) comes as BGR, which to_gray converts.
-      // A fresh Mat each time: imdecode into a placeholder leaves the old image there when decoding fails.
-      decoded_ = cv::imdecode(cv::Mat(1, static_cast<int>(bytes_.size()), CV_8UC1, bytes_.data()), cv::IMREAD_ANYCOLOR);
-    } catch (const cv::Exception&) {
-      decoded_.release();
-    }
-    if (decoded_.empty()) throw frame_error(path, next_, "cannot decode PNG image");
-    check_size(path, Size{decoded_.cols, decoded_.rows});
-    if (!to_gray(decoded_, out)) throw frame_error(path, next_, "unsupported pixel format");
+    if (!decoder_) decoder_ = opencv_backend(path, "image decoder").make_image_decoder();
+    if (!decoder_->decode(bytes_.data(), bytes_.size())) throw frame_error(path, next_, "cannot decode PNG image");
+    check_size(path, decoder_->size());
+    if (!decoder_->to_gray(out)) throw frame_error(path, next_, "unsupported pixel format");
     return true;
   }
 
@@ -165,7 +158,7 @@ class ImageSequence final : public FrameSource {
   std::function<std::string(std::int64_t)> path_of_;
   SourceInfo info_;
   std::vector<std::uint8_t> bytes_;
-  cv::Mat decoded_;
+  std::unique_ptr<ImageDecoder> decoder_;  // made on the first PNG
   GrayImage pending_;
   bool have_pending_ = false;
   std::int64_t next_ = 0;

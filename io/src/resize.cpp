@@ -1,6 +1,6 @@
-// Area-averaging resize (cv::resize with cv::INTER_AREA), and the source wrapper behind OpenOptions::resize.
-#include <opencv2/imgproc.hpp>
-
+// Area-averaging resize (cv::resize with cv::INTER_AREA, in the OpenCV plugin), and the source wrapper behind
+// OpenOptions::resize.
+#include "opencv_backend.hpp"
 #include "sources.hpp"
 
 namespace lgmd::io {
@@ -21,12 +21,9 @@ void resize_area(const FrameView& in, Size size, GrayImage& out) {
     data = packed.data();
     pitch = in.size.width;
   }
-  // cv::Mat has no const view; the source is only read.
-  const cv::Mat src(in.size.height, in.size.width, CV_8UC1, const_cast<std::uint8_t*>(data),  // NOLINT
-                    static_cast<std::size_t>(pitch));
+  const detail::OpenCvBackend& opencv = detail::opencv_backend("", "resize backend");
   out.resize(size);
-  cv::Mat dst(size.height, size.width, CV_8UC1, out.pixels.data());
-  cv::resize(src, dst, dst.size(), 0.0, 0.0, cv::INTER_AREA);
+  opencv.resize_area(data, pitch, in.size, out.pixels.data(), size);
 }
 
 namespace detail {
@@ -36,6 +33,7 @@ class ResizeSource final : public FrameSource {
  public:
   ResizeSource(std::unique_ptr<FrameSource> inner, Size size) : inner_(std::move(inner)), info_(inner_->info()) {
     info_.size = size;
+    (void)opencv_backend(info_.name, "resize backend");  // a missing plugin fails at open, naming the input
   }
   [[nodiscard]] const SourceInfo& info() const override { return info_; }
   [[nodiscard]] std::int64_t next_frame() const override { return inner_->next_frame(); }

@@ -64,7 +64,9 @@ struct OpenOptions {
 /// options.yuyv (a file or "-"); a V4L2 camera ("/dev/video0"); or any video file OpenCV's videoio opens
 /// with its FFmpeg backend (mp4, avi, mkv, webm, ogv). A file is Y4M by its .y4m name or its YUV4MPEG2
 /// magic. Colour is converted to gray with the BT.601 luma weights (cv::COLOR_BGR2GRAY). A missing or
-/// unreadable file is reported before OpenCV sees it. Throws InputError when the input cannot be opened.
+/// unreadable file is reported before OpenCV sees it. OpenCV is loaded (the liblgmd_opencv.so plugin) only for
+/// video files, cameras, PNG and options.resize; Y4M, PGM/PPM and YUYV never load it. Throws InputError when the
+/// input cannot be opened, or when the plugin it needs cannot be loaded.
 /// Y4M and YUYV reading allocate nothing per frame once the first frame has sized the buffers; the OpenCV
 /// readers reuse our buffers, but their decoders allocate internally.
 std::unique_ptr<FrameSource> open_source(const std::string& input, const OpenOptions& options);
@@ -74,7 +76,8 @@ Size parse_size(const std::string& text);
 
 /// Area-averaging resize of a gray image: cv::resize(..., cv::INTER_AREA) of OpenCV 4.6 (each output pixel is
 /// the area-weighted mean of the input pixels it covers, rounded to nearest; when enlarging, INTER_AREA is
-/// bilinear). `out` is resized to `size` and must not alias `in`. Throws InputError on an empty size.
+/// bilinear). `out` is resized to `size` and must not alias `in`. Throws InputError on an empty size, or when the
+/// OpenCV plugin cannot be loaded.
 void resize_area(const FrameView& in, Size size, GrayImage& out);
 
 }  // namespace lgmd::io

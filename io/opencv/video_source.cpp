@@ -1,8 +1,8 @@
-// Video files (FFmpeg backend) and V4L2 cameras through OpenCV videoio.
+// Video files (FFmpeg backend) and V4L2 cameras through OpenCV videoio (in the OpenCV plugin).
 #include <cmath>
 #include <opencv2/videoio.hpp>
 
-#include "gray.hpp"
+#include "plugin.hpp"
 #include "sources.hpp"
 
 namespace lgmd::io::detail {
@@ -85,7 +85,7 @@ class VideoSource final : public FrameSource {
 
 }  // namespace
 
-std::unique_ptr<FrameSource> open_video(const std::string& path, bool v4l2_device) {
+std::unique_ptr<FrameSource> plugin::open_video(const std::string& path, bool v4l2_device) {
   quiet_opencv_log();  // before any cv::VideoCapture exists: the FFmpeg backend reads its log level once
   return std::make_unique<VideoSource>(path, v4l2_device);
 }

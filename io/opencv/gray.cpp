@@ -1,12 +1,11 @@
-#include "gray.hpp"
-
+// OpenCV images to packed gray frames, and quieting OpenCV's logging (in the OpenCV plugin).
 #include <cstdlib>
 #include <cstring>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
-#include "sources.hpp"
+#include "plugin.hpp"
 
 namespace lgmd::io::detail {
 
