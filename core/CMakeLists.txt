@@ -13,3 +13,8 @@ target_compile_options(lgmd_core PRIVATE -fno-exceptions -fno-rtti -ffp-contract
 target_link_libraries(lgmd_core PRIVATE lgmd_core_warnings)
 # Only the K sum of the fast path may be reassociated: it is used only where it is exact (see fast_k.cpp).
 set_source_files_properties(src/fast_k.cpp PROPERTIES COMPILE_OPTIONS "-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
+# The fast path's loops start at arbitrary cells of padded rows; peeling them to align one access would run up to
+# a vector's worth of cells one at a time per loop, which costs more than unaligned vector accesses do.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_property(SOURCE src/fast_pass.cpp src/fast_k.cpp APPEND PROPERTY COMPILE_OPTIONS "--param=vect-max-peeling-for-alignment=0")
+endif()

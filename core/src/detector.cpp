@@ -1,15 +1,16 @@
-// The float path of the LGMD network: two streaming passes per frame (fast_pass.cpp) that give the reference's
-// records bit for bit (reference_detector.cpp), plus the layer maps on demand for visualisation.
+// The float path of the LGMD network: two passes per frame (fast_pass.cpp) that give the reference's records bit
+// for bit (reference_detector.cpp), plus the layer maps on demand for visualisation.
 //
-// Workspace (7 maps of n = width * height floats, as the reference needs), in this order:
-//   kLuma     three packed 8-bit planes L_{f-1}, L_{f-2}, L_{f-3} (3n of its 4n bytes)
-//   kG        during step(): S * Ce per cell; after a map accessor: G
-//   kP..kCe   during step(): pass 1's ring buffers and the per-row maxima (19 * (w + 4) + h floats; for frames
-//             under ~20 rows that is more than 5n, and workspace_floats adds the difference at the end);
-//             after a map accessor: the maps P, P_{f-1}, I, S, Ce
+// Workspace, in this order (each part 64-byte aligned):
+//   luma      two 8-bit planes, L_{f-1} and the one that receives L_f, in the padded layout of FastLayout
+//   p         two 16-bit planes, P_{f-1} and the one that receives E_f = P_f (next frame's P_{f-1})
+//   product   during step(): S * Ce, a padded float plane; after a map accessor: the map G (n floats)
+//   ranges    pass 1's row ranges of the product plane and their largest products
+//   maps      during step(): pass 1's band buffers; after a map accessor: the maps P, P_{f-1}, I, S, Ce
 #include "lgmd/core/detector.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "fast_pass.hpp"
 #include "record_logic.hpp"
@@ -19,11 +20,42 @@ namespace lgmd {
 
 using detail::cells_of;
 
+namespace {
+
+constexpr std::size_t kAlignFloats = 16;  // 64 bytes
+
+std::size_t align_floats(std::size_t floats) {
+  return (floats + kAlignFloats - 1) / kAlignFloats * kAlignFloats;
+}
+
+// The parts of the workspace, in floats from its 64-byte aligned start.
+struct WorkspaceParts {
+  std::size_t luma_plane_bytes;
+  std::size_t p_plane_bytes;
+  std::size_t p_planes;
+  std::size_t product;
+  std::size_t ranges;
+  std::size_t maps;
+  std::size_t total;
+
+  explicit WorkspaceParts(Size size) {
+    const detail::FastLayout layout(size);
+    const std::size_t n = cells_of(size);
+    const auto bytes_to_floats = [](std::size_t bytes) { return align_floats((bytes + 3) / sizeof(float)); };
+    luma_plane_bytes = bytes_to_floats(layout.plane_cells()) * sizeof(float);
+    p_plane_bytes = bytes_to_floats(layout.plane_cells() * sizeof(std::int16_t)) * sizeof(float);
+    p_planes = 2 * luma_plane_bytes / sizeof(float);
+    product = p_planes + 2 * p_plane_bytes / sizeof(float);
+    ranges = product + align_floats(std::max(layout.plane_cells(), n));
+    maps = ranges + align_floats(static_cast<std::size_t>(layout.ranges()) * sizeof(detail::ProductRange));
+    total = maps + std::max(5 * n, align_floats(layout.scratch_bytes() / sizeof(float) + 1));
+  }
+};
+
+}  // namespace
+
 std::size_t Detector::workspace_floats(Size size) {
-  // The maps P..Ce double as pass 1's scratch; only frames a few rows high need more than 7 maps.
-  const std::size_t n = cells_of(size);
-  const std::size_t scratch = detail::fast_scratch_floats(size) + static_cast<std::size_t>(size.height);
-  return 2 * n + std::max<std::size_t>(5 * n, scratch);
+  return WorkspaceParts(size).total + kAlignFloats;  // room to align the start to 64 bytes
 }
 
 Expected<Detector> Detector::create(Size size, const Params& params, std::span<float> workspace) {
@@ -42,34 +74,48 @@ Expected<Detector> Detector::create(Size size, const Params& params, std::span<f
   Detector detector;
   detector.params_ = params;
   detector.size_ = size;
+  const WorkspaceParts parts(size);
+  const auto misalignment = reinterpret_cast<std::uintptr_t>(workspace.data()) / sizeof(float) % kAlignFloats;
+  float* base = workspace.data() + (misalignment == 0 ? 0 : kAlignFloats - misalignment);
+  // unsigned char may alias any storage.
+  auto* bytes = reinterpret_cast<std::uint8_t*>(base);
+  for (std::size_t k = 0; k < 2; ++k) {
+    detector.luma_[k] = bytes + k * parts.luma_plane_bytes;
+    // The 16-bit planes live in float storage that nothing else uses while they do.
+    detector.p_planes_[k] =
+        reinterpret_cast<std::int16_t*>(base + parts.p_planes) + k * (parts.p_plane_bytes / sizeof(std::int16_t));
+  }
+  detector.product_ = base + parts.product;
+  detector.ranges_ = base + parts.ranges;
+  detector.scratch_ = base + parts.maps;
   const std::size_t n = cells_of(size);
-  // G first, so that P..Ce are contiguous and end the workspace (pass 1's scratch may run past 7n).
-  constexpr int kOrder[kMapCount] = {kLuma, kG, kP, kPPrev, kI, kS, kCe};
-  for (int slot = 0; slot < kMapCount; ++slot) {
-    detector.maps_[kOrder[slot]] = workspace.data() + static_cast<std::size_t>(slot) * n;
+  for (int m = kP; m <= kCe; ++m) {
+    detector.maps_[m] = base + parts.maps + static_cast<std::size_t>(m - kP) * n;
   }
-  // unsigned char may alias any storage; the planes use 3n of the kLuma map's 4n bytes.
-  auto* bytes = reinterpret_cast<std::uint8_t*>(detector.maps_[kLuma]);
-  for (int k = 0; k < 3; ++k) {
-    detector.luma_[k] = bytes + static_cast<std::size_t>(k) * n;
-  }
+  detector.maps_[kG] = detector.product_;
   detector.reset();
   return detector;
 }
 
 void Detector::reset() {
-  std::fill(maps_[0], maps_[0] + kMapCount * cells_of(size_), 0.0f);
+  // Only the planes carry state between steps (and their padding must be 0); the product plane and pass 1's
+  // buffers are written before they are read, and the maps are made from the planes when asked for, so they
+  // are left as they are: a workspace fresh from the allocator is not touched where a step does not need it.
+  const WorkspaceParts parts(size_);
+  float* base = product_ - parts.product;  // the luma and P planes come before the product plane
+  std::fill(base, product_, 0.0f);
   frame_index_ = 0;
   spike_run_ = 0;
-  maps_current_ = true;
+  abs_p_sum_ = 0;
+  maps_current_ = false;  // all zero, from the zero planes
 }
 
 Expected<bool> Detector::set_params(const Params& params) {
   if (Expected<bool> ok = validate(params); !ok) {
     return ok;
   }
-  if (!maps_current_) {
-    materialise_maps();  // with the parameters the last step used
+  if (!maps_current_ && frame_index_ > 0) {
+    materialise_maps();  // with the parameters the last step used (before any step, the maps are 0 with any)
   }
   params_ = params;
   return true;
@@ -83,27 +129,26 @@ Expected<Record> Detector::step(const FrameView& frame) {
     return Error{"frame", "size differs from the detector's"};
   }
   const std::size_t n = cells_of(size_);
+  const detail::FastLayout layout(size_);
   maps_current_ = false;
   if (frame_index_ == 0) {
-    // No predecessor: with L_{-1} = L_{-2} = L_0, P_0 = P_{-1} = 0 as model.md requires.
-    detail::copy_luma(frame, luma_[0]);
-    detail::copy_luma(frame, luma_[1]);
+    // No predecessor: with L_{-1} = L_0, E_0 = P_0 = 0, and P_{-1} = 0 (the reset plane), as model.md requires.
+    detail::copy_luma(layout, frame, luma_[0]);
   }
-  float* scratch = maps_[kP];
-  float* row_max = scratch + detail::fast_scratch_floats(size_);
-  const detail::FastFrame in{frame,         luma_[0], luma_[1], luma_[2],
-                             maps_[kG],     row_max,  scratch,  static_cast<float>(params_.W_I),
+  auto* ranges = static_cast<detail::ProductRange*>(ranges_);
+  const detail::FastFrame in{frame,         luma_[0],     luma_[1],
+                             p_planes_[0],  p_planes_[1], product_,
+                             ranges,        scratch_,     static_cast<float>(params_.W_I),
                              params_.s_rule};
-  const detail::FastSums sums = detail::fast_pass1(in);
+  const detail::FastSums sums = detail::fast_pass1(layout, in);
   const float omega = detail::omega_of(sums.max_abs_ce, params_);
-  const double k = detail::fast_pass2(maps_[kG], row_max, size_, 1.0f / omega, static_cast<float>(params_.T_de));
-  // L_f becomes L_{f-1}; the oldest plane is next frame's output.
-  std::uint8_t* const oldest = luma_[1];
-  luma_[1] = luma_[0];
-  luma_[0] = luma_[2];
-  luma_[2] = oldest;
+  const double k = detail::fast_pass2(layout, product_, ranges, 1.0f / omega, static_cast<float>(params_.T_de));
+  // L_f becomes L_{f-1} and P_f becomes P_{f-1}; the old planes receive the next frame's.
+  std::swap(luma_[0], luma_[1]);
+  std::swap(p_planes_[0], p_planes_[1]);
   // P is integral, so this is exactly the reference's double sum of |P_{f-1}| / n.
-  const double ffi = static_cast<double>(sums.abs_p_prev) / static_cast<double>(n);
+  const double ffi = static_cast<double>(abs_p_sum_) / static_cast<double>(n);
+  abs_p_sum_ = sums.abs_e;
   Record record = detail::finish_record(frame_index_, k, ffi, params_, n, spike_run_);
   ++frame_index_;
   return record;
@@ -111,12 +156,18 @@ Expected<Record> Detector::step(const FrameView& frame) {
 
 void Detector::materialise_maps() const {
   const std::size_t n = cells_of(size_);
-  // After step f: luma_[0] = L_f, luma_[1] = L_{f-1}, luma_[2] = L_{f-2} (all L_0 after frame 0).
+  const detail::FastLayout layout(size_);
+  // After step f: p_planes_[0] = P_f, p_planes_[1] = P_{f-1} (both 0 after frame 0).
   float* p = maps_[kP];
   float* p_prev = maps_[kPPrev];
-  for (std::size_t k = 0; k < n; ++k) {
-    p[k] = static_cast<float>(luma_[0][k]) - static_cast<float>(luma_[1][k]);
-    p_prev[k] = static_cast<float>(luma_[1][k]) - static_cast<float>(luma_[2][k]);
+  for (int y = 0; y < size_.height; ++y) {
+    const std::ptrdiff_t at = layout.row(y);
+    for (int x = 0; x < size_.width; ++x) {
+      const std::size_t k =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(size_.width) + static_cast<std::size_t>(x);
+      p[k] = static_cast<float>(p_planes_[0][at + x]);
+      p_prev[k] = static_cast<float>(p_planes_[1][at + x]);
+    }
   }
   detail::reference_inhibition(p_prev, maps_[kI], size_);
   detail::reference_summation(p, maps_[kI], maps_[kS], n, static_cast<float>(params_.W_I), params_.s_rule);

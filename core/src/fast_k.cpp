@@ -1,6 +1,7 @@
 // The reassociated K sum of the fast path. This file alone is compiled with -fassociative-math (core/CMakeLists.txt)
 // so that GCC may split the double sum into vector lanes: fast_pass2 uses the result only when every partial sum
 // of every order is exact, where reassociation cannot change a bit.
+#include <bit>
 #include <cstddef>
 
 #include "fast_pass.hpp"
@@ -13,21 +14,26 @@
 
 namespace lgmd::detail {
 
-LGMD_DISPATCH double fast_k_reassociated(const float* product, const float* row_max, Size size, float inv_omega,
-                                         float t_de) {
-  const int w = size.width;
+LGMD_DISPATCH double fast_k_reassociated(const FastLayout& layout, const float* product, const ProductRange* ranges,
+                                         float inv_omega, float t_de) {
   double k = 0.0;
-  for (int y = 0; y < size.height; ++y) {
-    if (!(row_max[y] * inv_omega >= t_de)) {
-      continue;  // x -> x * inv_omega is monotone: no cell of this row reaches T_de
+  for (int r = 0; r < layout.ranges(); ++r) {
+    const ProductRange& range = ranges[r];
+    // x -> x * inv_omega is monotone: no cell of the range reaches T_de > 0 unless its largest product does
+    // (max_bits <= 0: no positive product at all).
+    if (range.begin >= range.end || range.max_bits <= 0 ||
+        !(std::bit_cast<float>(range.max_bits) * inv_omega >= t_de)) {
+      continue;
     }
-    const float* p = product + static_cast<std::ptrdiff_t>(y) * w;
-    double row = 0.0;
-    for (int x = 0; x < w; ++x) {
-      const float g = p[x] * inv_omega;
-      row += static_cast<double>(g >= t_de ? g : 0.0f);  // t_de > 0: a kept G is positive, |G| = G
+    // The cells between rows hold products of 0, which never reach T_de > 0.
+    const float* p = product + layout.row(range.begin);
+    const std::ptrdiff_t count = (range.end - range.begin) * layout.stride - FastLayout::kLead;
+    double sum = 0.0;
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+      const float g = p[i] * inv_omega;
+      sum += static_cast<double>(g >= t_de ? g : 0.0f);  // t_de > 0: a kept G is positive, |G| = G
     }
-    k += row;
+    k += sum;
   }
   return k;
 }

@@ -1,13 +1,20 @@
-// The fast float path. Same arithmetic as the reference layers (reference_detector.cpp), in the same order for
-// every cell, so its records are bit-identical; what changes is the memory traffic and the loop shapes:
-//  - Pass 1 streams rows: P_{f-1} rows enter a 5-row ring, I_f and S_f of a row are made in one loop (I never
-//    stored), S_f rows enter a 3-row ring and Ce_f of the row above is made from it. Only S_f * Ce_f reaches
-//    memory: omega_f needs max|Ce_f| of the whole frame before G_f can be thresholded, so that is pass 2.
-//  - Rings have two zero columns each side and a shared zero row stands for rows outside the frame, so interior
-//    loops have no bounds checks. Adding an explicit +0 for an out-of-frame cell gives exactly what skipping it
-//    does (no term or partial sum here is ever -0, see summation_row), and the centre weight of w_I is 0, so the
-//    fast sum skips it.
-//  - P is integral, so sum |P_{f-1}| is exact in integers, and P is recomputed from the kept 8-bit frames.
+// The fast float path. Same arithmetic as the reference layers (reference_detector.cpp) for every cell, so its
+// records are bit-identical; what changes is the work and the memory traffic:
+//  - I from integer class sums (inhibition_kernel.hpp): every distance class of the 5 x 5 kernel is a sum of
+//    P_{f-1} values, exact 16-bit integer work (|class sum| <= 8 * 255, 32 cells per AVX-512 vector); floats
+//    start at inhibition_of's three products. Rows are made four at a time, so each P row's pair sums
+//    P(x-1) + P(x+1) and P(x-2) + P(x+2) serve every output row that needs them. Ce shares S's row sums alike.
+//  - E_f = P_f is kept as a 16-bit plane: it is the next frame's P_{f-1}, so P is made once per frame, and
+//    sum |E_f| (exact, in integers) is the next frame's FFI.
+//  - Pass 1 walks the frame in bands of rows: E_f, S_f (into a band buffer that stays in cache), then Ce_f and
+//    S_f * Ce_f. Only S_f * Ce_f reaches a frame-sized plane: omega_f needs max|Ce_f| of the whole frame before
+//    G_f can be thresholded, so that is pass 2, which skips every block of rows whose largest product cannot
+//    reach T_de.
+//  - Planes and the band buffer share one layout (FastLayout): rows `width + 2` apart with two zero cells
+//    between them and zero rows above and below, so loops need no bounds checks, and padding cells compute
+//    harmless values: E is 0 there (the luma planes are 0), so S is 0 there, the zero padding Ce needs.
+//  - Row loops run to whole vectors (FastLayout::row_cells) past the row's end; each cell there is computed
+//    from its own neighbourhood, so it is either right or, beyond the band, never used.
 //  - On x86-64 Linux, GCC builds each pass for AVX-512, AVX2 and baseline x86-64 and picks one when the program
 //    loads (target_clones); elsewhere (the Cortex-M4) the same portable loops are compiled once.
 #include "fast_pass.hpp"
@@ -16,7 +23,6 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-#include <utility>
 
 #include "inhibition_kernel.hpp"
 
@@ -25,14 +31,12 @@
 #else
 #define LGMD_DISPATCH
 #endif
-// The row loops below are free of cross-iteration dependences (rows never overlap); the per-row loops inside them
-// must be unrolled completely before vectorisation, which GCC's size limits would not do by themselves.
 #if defined(__clang__)
 #define LGMD_IVDEP _Pragma("clang loop vectorize(assume_safety)")
 #define LGMD_UNROLL _Pragma("unroll")
 #elif defined(__GNUC__)
 #define LGMD_IVDEP _Pragma("GCC ivdep")
-#define LGMD_UNROLL _Pragma("GCC unroll 8")
+#define LGMD_UNROLL _Pragma("GCC unroll 16")
 #else
 #define LGMD_IVDEP
 #define LGMD_UNROLL
@@ -40,324 +44,329 @@
 // Helpers are forced inline so they are compiled for the instruction set of the clone that calls them.
 #define LGMD_ALWAYS_INLINE inline __attribute__((always_inline))
 #define LGMD_MEMBER_INLINE __attribute__((always_inline))
-#define LGMD_LAMBDA_INLINE __attribute__((always_inline))
 
 namespace lgmd::detail {
 namespace {
 
 using std::ptrdiff_t;
+constexpr ptrdiff_t kLead = FastLayout::kLead;
 
-// A ring row has two zero cells before and after the frame's width; pointers point at cell x = 0.
-constexpr int kPad = 2;
-constexpr int kBlockRows = 4;               // rows computed side by side
-constexpr int kPRingRows = kBlockRows + 4;  // P_{f-1} rows y-2 .. y+5 for S of rows y .. y+3
-constexpr int kSRingRows = kBlockRows + 2;  // S rows y-2 .. y+3 until their products are made
-
-ptrdiff_t ring_stride(Size size) {
-  return size.width + 2 * kPad;
+std::size_t align64(std::size_t bytes) {
+  return (bytes + 63) & ~std::size_t{63};
 }
 
-// L_now - L_before of one row into `out` (P_{f-1} or P_f); returns the sum of |differences| (< 2^32 for width
-// <= 8192).
-LGMD_ALWAYS_INLINE std::uint32_t p_prev_row(const std::uint8_t* __restrict now, const std::uint8_t* __restrict before,
-                                            float* __restrict out, int w) {
+// The row loops run to whole vectors (FastLayout::row_cells), so that their remainder never runs one cell at a
+// time (scalar code many times slower per cell); every buffer and plane has kSlack cells after its last row for
+// the last row's run past its end, whose values are never used.
+constexpr ptrdiff_t kSlack = 64;
+
+// Cells of a buffer of `rows` padded rows, with the slack.
+std::size_t buffer_cells(ptrdiff_t stride, int rows) {
+  return static_cast<std::size_t>(rows) * static_cast<std::size_t>(stride) + static_cast<std::size_t>(kLead + kSlack);
+}
+
+// --- The loops of pass 1. Each walks `count` cells of a run of rows (the cells between rows included). ---
+
+// out = now - before (E_f = L_f - L_{f-1}) as 16-bit integers; returns sum |out| (< 2^32: a band is at most 64
+// rows of 8194 cells of at most 255).
+LGMD_ALWAYS_INLINE std::uint32_t difference(const std::uint8_t* __restrict now, const std::uint8_t* __restrict before,
+                                            std::int16_t* __restrict out, ptrdiff_t count) {
   std::uint32_t sum = 0;
-  for (int x = 0; x < w; ++x) {
-    const int d = static_cast<int>(now[x]) - static_cast<int>(before[x]);
-    out[x] = static_cast<float>(d);
+  for (ptrdiff_t i = 0; i < count; ++i) {
+    const int d = static_cast<int>(now[i]) - static_cast<int>(before[i]);
+    out[i] = static_cast<std::int16_t>(d);
     sum += static_cast<std::uint32_t>(d < 0 ? -d : d);
   }
   return sum;
 }
 
-// I_f and S_f of rows y .. y+R-1. p[k] is P_{f-1} row y-2+k; now/before are L_f/L_{f-1} rows y..; s gets S_f.
-// The terms of each cell's I are added in the reference's order (kernel row by row, left to right), so every
-// rounding is the same. That sum is a chain of 23 dependent adds, so R rows run side by side: input rows are
-// walked top to bottom and each loaded value is added to every output row it belongs to (which keeps each
-// row's order), so a value is loaded once for up to 5 rows and the R chains interleave. No partial sum is -0:
-// terms are products of integers and positive weights, and x + y is -0 only if both are.
-// f(std::integral_constant<int, r>) for r = 0 .. R-1, as straight-line code.
-template <typename F, int... Rs>
-LGMD_ALWAYS_INLINE void for_each_row_of(F&& f, std::integer_sequence<int, Rs...>) {
-  (f(std::integral_constant<int, Rs>{}), ...);
-}
-template <int R, typename F>
-LGMD_ALWAYS_INLINE void for_each_row(F&& f) {
-  for_each_row_of(f, std::make_integer_sequence<int, R>{});
-}
-
-// One kernel term for output row r: input row k, column offset i - 2 (as template parameters, so the whole
-// walk is straight-line code whatever the compiler's unrolling limits).
-template <int R, int K, int I, int Rr>
-LGMD_ALWAYS_INLINE void inhibition_term(float (&inh)[R], float value) {
-  constexpr int kJ = K - Rr;                                   // kernel row of input row k for output row r
-  if constexpr (kJ >= 0 && kJ <= 4 && !(kJ == 2 && I == 2)) {  // inside the kernel, not the centre (weight 0)
-    const float term = value * kInhibition[kJ][I];
-    if constexpr (kJ == 0 && I == 0) {
-      inh[Rr] = term;
-    } else {
-      inh[Rr] += term;
-    }
-  }
-}
-
-template <int R, int K, int I, int... Rs>
-LGMD_ALWAYS_INLINE void inhibition_value(float (&inh)[R], const float* const* p, int x,
-                                         std::integer_sequence<int, Rs...>) {
-  const float value = p[K][x + I - 2];
-  (inhibition_term<R, K, I, Rs>(inh, value), ...);
-}
-
-template <int R, int... KI>
-LGMD_ALWAYS_INLINE void inhibition_cells(float (&inh)[R], const float* const* p, int x,
-                                         std::integer_sequence<int, KI...>) {
-  (inhibition_value<R, KI / 5, KI % 5>(inh, p, x, std::make_integer_sequence<int, R>{}), ...);
-}
-
-// I_f and S_f of rows y .. y+R-1. p[k] is P_{f-1} row y-2+k; now/before are L_f/L_{f-1} rows y..; s gets S_f.
-// The terms of each cell's I are added in the reference's order (kernel row by row, left to right), so every
-// rounding is the same. That sum is a chain of 23 dependent adds, so R rows run side by side: input rows are
-// walked top to bottom and each loaded value is added to every output row it belongs to (which keeps each
-// row's order), so a value is loaded once for up to 5 rows and the R chains interleave. No partial sum is -0:
-// terms are products of integers and positive weights, and x + y is -0 only if both are.
-template <SRule rule, int R>
-LGMD_ALWAYS_INLINE void summation_rows(const float* const* p, const float* const* excitation, float* const* s, int w,
-                                       float w_i) {
-  LGMD_IVDEP
-  for (int x = 0; x < w; ++x) {
-    float inh[R];
-    inhibition_cells<R>(inh, p, x, std::make_integer_sequence<int, (R + 4) * 5>{});
-    for_each_row<R>([&](auto row) LGMD_LAMBDA_INLINE {
-      constexpr int r = decltype(row)::value;
-      const float e = excitation[r][x];
-      // Where E * I <= 0, S = E; elsewhere the rule's value. Selected with a bit mask rather than ?: so the loop
-      // has no branch to if-convert (GCC gives up on that for 4 rows without AVX-512 masks).
-      const std::uint32_t same_sign = 0U - static_cast<std::uint32_t>(e * inh[r] > 0.0f);
-      if constexpr (rule == SRule::literal) {
-        // E - 0 = E exactly (E is never -0), so subtracting the masked W_I * I is the select.
-        s[r][x] = e - std::bit_cast<float>(std::bit_cast<std::uint32_t>(w_i * inh[r]) & same_sign);
-      } else {
-        // E != 0 where the signs agree, so copysign gives sign(E) * max(0, |E| - W_I * |I|).
-        const float magnitude = std::copysign(std::max(0.0f, std::fabs(e) - w_i * std::fabs(inh[r])), e);
-        s[r][x] = std::bit_cast<float>((std::bit_cast<std::uint32_t>(magnitude) & same_sign) |
-                                       (std::bit_cast<std::uint32_t>(e) & ~same_sign));
-      }
-    });
-  }
-}
-
-// A float's bits mapped to an int32 that orders like the float (negative values have their magnitude bits
-// flipped). It is its own inverse. Integer max reductions vectorise; float ones do not without -ffast-math.
-LGMD_ALWAYS_INLINE std::int32_t order_key(float value) {
-  const auto bits = std::bit_cast<std::int32_t>(value);
-  return bits ^ ((bits >> 31) & 0x7fffffff);
-}
-
-template <int R, int K, int I, int Rr>
-LGMD_ALWAYS_INLINE void grouping_term(float (&sum)[R], float value) {
-  constexpr int kJ = K - Rr;
-  if constexpr (kJ >= 0 && kJ <= 2) {
-    if constexpr (kJ == 0 && I == 0) {
-      sum[Rr] = value;
-    } else {
-      sum[Rr] += value;
-    }
-  }
-}
-
-template <int R, int K, int I, int... Rs>
-LGMD_ALWAYS_INLINE void grouping_value(float (&sum)[R], const float* const* s, int x,
-                                       std::integer_sequence<int, Rs...>) {
-  const float value = s[K][x + I - 1];
-  (grouping_term<R, K, I, Rs>(sum, value), ...);
-}
-
-template <int R, int... KI>
-LGMD_ALWAYS_INLINE void grouping_cells(float (&sum)[R], const float* const* s, int x,
-                                       std::integer_sequence<int, KI...>) {
-  (grouping_value<R, KI / 3, KI % 3>(sum, s, x, std::make_integer_sequence<int, R>{}), ...);
-}
-
-// Ce_f of rows y .. y+R-1 from S rows s[k] = y-1+k; stores S_f * Ce_f in product[r]. Tracks max |Ce_f| (as
-// bits of a non-negative float, which order like the values) and each row's largest product (as an order key).
-template <int R>
-LGMD_ALWAYS_INLINE void product_rows(const float* const* s, float* const* product, int w, std::uint32_t& max_abs_bits,
-                                     std::int32_t* max_key) {
-  std::uint32_t abs_bits = max_abs_bits;
-  std::int32_t key[R];
-  for (int r = 0; r < R; ++r) {
-    key[r] = max_key[r];
-  }
-  LGMD_IVDEP
-  for (int x = 0; x < w; ++x) {
-    // As in summation_rows: S rows top to bottom, each value added to the (up to 3) rows it belongs to, in the
-    // reference's order for each row.
-    float sum[R];
-    grouping_cells<R>(sum, s, x, std::make_integer_sequence<int, (R + 2) * 3>{});
-    for_each_row<R>([&](auto row) LGMD_LAMBDA_INLINE {
-      constexpr int r = decltype(row)::value;
-      const float ce = sum[r] * (1.0f / 9.0f);
-      const float v = s[r + 1][x] * ce;
-      product[r][x] = v;
-      abs_bits = std::max(abs_bits, std::bit_cast<std::uint32_t>(ce) & 0x7fffffffU);
-      key[r] = std::max(key[r], order_key(v));
-    });
-  }
-  max_abs_bits = abs_bits;
-  for (int r = 0; r < R; ++r) {
-    max_key[r] = key[r];
-  }
-}
-
-LGMD_ALWAYS_INLINE void copy_row(const FrameView& frame, int y, std::uint8_t* __restrict out) {
-  const std::uint8_t* row = frame.data + static_cast<ptrdiff_t>(y) * frame.row_pitch;
-  const int w = frame.size.width;
-  if (frame.pixel_stride == 1) {
-    std::memcpy(out, row, static_cast<std::size_t>(w));
+// S_f from E_f and I_f: where E * I <= 0, S = E; elsewhere the rule's value. Selected with a bit mask rather than
+// ?: so that loops have no branch to if-convert.
+template <SRule rule>
+LGMD_ALWAYS_INLINE float summation_of(float e, float inh, float w_i) {
+  const std::uint32_t same_sign = 0U - static_cast<std::uint32_t>(e * inh > 0.0f);
+  if constexpr (rule == SRule::literal) {
+    // E - 0 = E exactly (E is never -0), so subtracting the masked W_I * I is the select.
+    return e - std::bit_cast<float>(std::bit_cast<std::uint32_t>(w_i * inh) & same_sign);
   } else {
-    for (int x = 0; x < w; ++x) {
-      out[x] = row[static_cast<ptrdiff_t>(x) * frame.pixel_stride];
+    // E != 0 where the signs agree, so copysign gives sign(E) * max(0, |E| - W_I * |I|).
+    const float magnitude = std::copysign(std::max(0.0f, std::fabs(e) - w_i * std::fabs(inh)), e);
+    return std::bit_cast<float>((std::bit_cast<std::uint32_t>(magnitude) & same_sign) |
+                                (std::bit_cast<std::uint32_t>(e) & ~same_sign));
+  }
+}
+
+// I_f and S_f of R consecutive rows, `count` cells from each row's first (count may run past the row: the cells
+// there are computed from their own neighbourhoods, correctly or, beyond the band, harmlessly). p and e point at
+// the first row's first cell in P_{f-1} and E_f, s at S's; rows are `stride` cells apart in all three. The R rows
+// share the P rows they read: each P row's pair sums P(x-1) + P(x+1) and P(x-2) + P(x+2) are made once for all
+// of them, and every distance class is a sum of a few 16-bit values (|sum| <= 8 * 255), exact in any order.
+template <SRule rule, int R>
+LGMD_ALWAYS_INLINE void summation_rows(const std::int16_t* __restrict p, const std::int16_t* __restrict e,
+                                       float* __restrict s, ptrdiff_t count, ptrdiff_t stride, float w_i) {
+  LGMD_IVDEP
+  for (ptrdiff_t x = 0; x < count; ++x) {
+    // P rows y-2 .. y+R+1 (index k = row - y + 2): centre value and pair sums.
+    std::int16_t centre[R + 4];
+    std::int16_t near[R + 4];
+    std::int16_t far[R + 4];
+    LGMD_UNROLL
+    for (int k = 0; k < R + 4; ++k) {
+      const std::int16_t* row = p + (k - 2) * stride + x;
+      centre[k] = row[0];
+      near[k] = static_cast<std::int16_t>(row[-1] + row[1]);
+      far[k] = static_cast<std::int16_t>(row[-2] + row[2]);
+    }
+    LGMD_UNROLL
+    for (int r = 0; r < R; ++r) {
+      const int k = r + 2;
+      const auto near_sum = static_cast<std::int16_t>(near[k] + (centre[k - 1] + centre[k + 1]));
+      const auto far_sum = static_cast<std::int16_t>(far[k] + (centre[k - 2] + centre[k + 2]));
+      const auto diag = static_cast<std::int16_t>(near[k - 1] + near[k + 1]);
+      const auto corner = static_cast<std::int16_t>(far[k - 2] + far[k + 2]);
+      const auto knight = static_cast<std::int16_t>((far[k - 1] + far[k + 1]) + (near[k - 2] + near[k + 2]));
+      const float inh = inhibition_of(static_cast<std::int16_t>(2 * near_sum + far_sum),
+                                      static_cast<std::int16_t>(2 * diag + corner), knight);
+      s[r * stride + x] = summation_of<rule>(static_cast<float>(e[r * stride + x]), inh, w_i);
     }
   }
 }
 
-// Pass 1 in blocks of kBlockRows rows (single rows at the bottom), with rings of P_{f-1} and S rows.
+// Ce_f and S_f * Ce_f of R consecutive rows, `count` cells from each row's first (running past the row as
+// summation_rows does); s points at S of the first row, product at its place in the product plane. Each S row's
+// row sums (S(x-1) + S(x)) + S(x+1) are made once for the (up to 3) rows that need them. Tracks max |Ce_f| (as
+// bits of a non-negative float, which order like the values) and the largest product (as int32 bits) over the
+// cells whose column mask is all ones (x < width), so cells past the row do not count.
+// kMasked: count > width, so the cells past the row must be masked out of the maxima.
+template <int R, bool kMasked>
+LGMD_ALWAYS_INLINE void products_rows(const float* __restrict s, float* __restrict product,
+                                      const std::uint32_t* __restrict column_mask, ptrdiff_t count, ptrdiff_t stride,
+                                      std::uint32_t& max_abs_ce, std::int32_t& max_product) {
+  std::uint32_t abs_bits = max_abs_ce;
+  std::int32_t top = max_product;
+  for (ptrdiff_t x = 0; x < count; ++x) {
+    float row_sum[R + 2];  // S rows y-1 .. y+R
+    LGMD_UNROLL
+    for (int k = 0; k < R + 2; ++k) {
+      const float* row = s + (k - 1) * stride + x;
+      row_sum[k] = (row[-1] + row[0]) + row[1];
+    }
+    const std::uint32_t mask = kMasked ? column_mask[x] : ~0U;
+    LGMD_UNROLL
+    for (int r = 0; r < R; ++r) {
+      const float ce = grouping_coefficient_of(row_sum[r], row_sum[r + 1], row_sum[r + 2]);
+      const float v = s[r * stride + x] * ce;
+      product[r * stride + x] = v;
+      abs_bits = std::max(abs_bits, std::bit_cast<std::uint32_t>(ce) & mask & 0x7fffffffU);
+      top = std::max(top, static_cast<std::int32_t>(std::bit_cast<std::uint32_t>(v) & mask));
+    }
+  }
+  max_abs_ce = abs_bits;
+  max_product = top;
+}
+
+// Pass 1 band by band. The S buffer's local row k is frame row y0 - 2 + k: rows y0 - 2 and y0 - 1 come from the
+// band before (Ce of row y0 - 1 needs S of rows y0 - 2 .. y0), and a zero row follows the frame's last.
 template <SRule rule>
 class Pass1 {
  public:
-  LGMD_MEMBER_INLINE explicit Pass1(const FastFrame& in)
-      : in_(in), w_(in.frame.size.width), h_(in.frame.size.height), stride_(ring_stride(in.frame.size)) {
-    p_ring_ = in.scratch;
-    s_ring_ = p_ring_ + kPRingRows * stride_;
-    zero_ = s_ring_ + kSRingRows * stride_;
-    e_rows_ = zero_ + stride_;
-    std::fill(in.scratch, zero_ + stride_, 0.0f);
+  LGMD_MEMBER_INLINE Pass1(const FastLayout& layout, const FastFrame& in)
+      : in_(in),
+        layout_(layout),
+        w_(layout.width),
+        h_(layout.height),
+        b_(layout.band_rows),
+        stride_(layout.stride),
+        count_(layout.row_cells()) {
+    s_ = static_cast<float*>(in.scratch);
+    column_mask_ = reinterpret_cast<std::uint32_t*>(s_ + align64(buffer_cells(stride_, b_ + 3) * 4) / 4);
+    for (ptrdiff_t x = 0; x < count_; ++x) {
+      column_mask_[x] = x < w_ ? ~0U : 0U;
+    }
+    // No rows above the frame: S rows -2 and -1 are 0.
+    std::fill(s_, s_ + buffer_cells(stride_, 2), 0.0f);
   }
 
   LGMD_MEMBER_INLINE FastSums run() {
-    int y = 0;
-    while (y < h_) {
-      if (h_ - y >= kBlockRows) {
-        summation_block<kBlockRows>(y);
-        y += kBlockRows;
+    int range = 0;
+    prefetch_frame(0);
+    for (int y0 = 0; y0 < h_; y0 += b_) {
+      const int rows = std::min(b_, h_ - y0);
+      prefetch_frame(y0 + b_);  // the caller's next rows come from memory while this band computes
+      excitation(y0, rows);
+      summation(y0, rows);
+      // Ce of rows y0 - 1 .. y0 + rows - 2: the row below each is in this band.
+      range = product_rows(range, std::max(0, y0 - 1), y0 + rows - 1, y0);
+      if (y0 + rows == h_) {
+        // The last row's Ce has no row below: a zero row of S stands for it.
+        std::fill(s_ + local(rows + 2) - kLead, s_ + local(rows + 3), 0.0f);
+        range = product_rows(range, h_ - 1, h_, y0);
       } else {
-        summation_block<1>(y);
-        y += 1;
+        slide(rows);
       }
-      products_until(y - 1);  // product row y' needs S of row y' + 1
     }
-    products_until(h_);
-    sums_.max_abs_ce = std::bit_cast<float>(max_abs_bits_);
+    for (; range < layout_.ranges(); ++range) {
+      in_.ranges[range] = ProductRange{};
+    }
+    sums_.max_abs_ce = std::bit_cast<float>(max_abs_ce_);
     return sums_;
   }
 
  private:
-  LGMD_MEMBER_INLINE float* p_row(int y) const {
-    return (y < 0 || y >= h_ ? zero_ : p_ring_ + (y % kPRingRows) * stride_) + kPad;
-  }
-  LGMD_MEMBER_INLINE float* s_row(int y) const {
-    return (y < 0 || y >= h_ ? zero_ : s_ring_ + (y % kSRingRows) * stride_) + kPad;
-  }
-  template <typename T>
-  LGMD_MEMBER_INLINE T* plane_row(T* plane, int y) const {
-    return plane + static_cast<ptrdiff_t>(y) * w_;
+  // Offset of local row k's first cell in a band buffer.
+  [[nodiscard]] LGMD_MEMBER_INLINE ptrdiff_t local(int k) const { return kLead + k * stride_; }
+  // Cells of a run of `rows` rows from the first cell of the first to the last cell of the last.
+  [[nodiscard]] LGMD_MEMBER_INLINE ptrdiff_t run_cells(int rows) const { return rows * stride_ - kLead; }
+  [[nodiscard]] LGMD_MEMBER_INLINE ptrdiff_t plane_row(int y) const { return layout_.row(y); }
+
+  // S_f of the band's rows, four at a time (one at a time for the last few).
+  LGMD_MEMBER_INLINE void summation(int y0, int rows) {
+    int y = y0;
+    for (; y + 4 <= y0 + rows; y += 4) {
+      summation_rows<rule, 4>(in_.p_prev + plane_row(y), in_.e + plane_row(y), s_ + local(y - y0 + 2), count_, stride_,
+                              in_.w_i);
+    }
+    for (; y < y0 + rows; ++y) {
+      summation_rows<rule, 1>(in_.p_prev + plane_row(y), in_.e + plane_row(y), s_ + local(y - y0 + 2), count_, stride_,
+                              in_.w_i);
+    }
+    // The padding cells after each row are S = 0 (E is 0 there); the loops above need not have reached them.
+    for (int k = 2; k < rows + 2; ++k) {
+      s_[local(k + 1) - kLead] = 0.0f;
+      s_[local(k + 1) - kLead + 1] = 0.0f;
+    }
   }
 
-  // S_f of rows y .. y+R-1 (makes the P_{f-1} rows they need first).
-  template <int R>
-  LGMD_MEMBER_INLINE void summation_block(int y) {
-    for (; p_done_ < std::min(y + R + 2, h_); ++p_done_) {
-      sums_.abs_p_prev += p_prev_row(plane_row(in_.prev, p_done_), plane_row(in_.prev2, p_done_), p_row(p_done_), w_);
-    }
-    const float* p[R + 4];
-    const float* e[R];
-    float* s[R];
-    for (int k = 0; k < R + 4; ++k) {
-      p[k] = p_row(y - 2 + k);
-    }
-    for (int r = 0; r < R; ++r) {
-      copy_row(in_.frame, y + r, plane_row(in_.copy, y + r));
-      // E_f = P_f = L_f - L_{f-1}, as floats first: with bytes in the loop below, GCC would vectorise it 64
-      // cells at a time and run out of registers.
-      float* e_row = e_rows_ + r * stride_;
-      (void)p_prev_row(plane_row(in_.copy, y + r), plane_row(in_.prev, y + r), e_row, w_);
-      e[r] = e_row;
-      s[r] = s_row(y + r);
-    }
-    summation_rows<rule, R>(p, e, s, w_, in_.w_i);
-  }
-
-  // S_f * Ce_f of every row before `until` not done yet.
-  LGMD_MEMBER_INLINE void products_until(int until) {
-    while (products_done_ < until) {
-      if (until - products_done_ >= kBlockRows) {
-        product_block<kBlockRows>(products_done_);
-        products_done_ += kBlockRows;
-      } else {
-        product_block<1>(products_done_);
-        products_done_ += 1;
+  // Asks for the caller's frame rows of the band starting at y0 to be brought into the cache.
+  LGMD_MEMBER_INLINE void prefetch_frame(int y0) const {
+    const int end = std::min(h_, y0 + b_);
+    const ptrdiff_t bytes = static_cast<ptrdiff_t>(w_ - 1) * in_.frame.pixel_stride + 1;
+    for (int y = y0; y < end; ++y) {
+      const std::uint8_t* row = in_.frame.data + static_cast<ptrdiff_t>(y) * in_.frame.row_pitch;
+      for (ptrdiff_t at = 0; at < bytes; at += 64) {
+        __builtin_prefetch(row + at, 0, 3);
       }
     }
   }
 
+  // Copies L_f's rows into the kept plane and makes E_f = L_f - L_{f-1} (next frame's P_{f-1}) with sum |E_f|.
+  LGMD_MEMBER_INLINE void excitation(int y0, int rows) {
+    for (int y = y0; y < y0 + rows; ++y) {
+      const std::uint8_t* row = in_.frame.data + static_cast<ptrdiff_t>(y) * in_.frame.row_pitch;
+      std::uint8_t* out = in_.copy + plane_row(y);
+      if (in_.frame.pixel_stride == 1) {
+        std::memcpy(out, row, static_cast<std::size_t>(w_));
+      } else {
+        for (int x = 0; x < w_; ++x) {
+          out[x] = row[static_cast<ptrdiff_t>(x) * in_.frame.pixel_stride];
+        }
+      }
+    }
+    // The rows and the two padding cells after each (0 - 0): exactly the band's cells, for the sum.
+    const ptrdiff_t at = plane_row(y0);
+    sums_.abs_e += difference(in_.copy + at, in_.prev + at, in_.e + at, rows * stride_);
+  }
+
+  // Ce_f and S_f * Ce_f of frame rows [from, to) of the band starting at y0, four rows at a time, each block a
+  // range of its own whose largest product lets pass 2 skip it.
+  LGMD_MEMBER_INLINE int product_rows(int range, int from, int to, int y0) {
+    int y = from;
+    for (; y + 4 <= to; y += 4) {
+      range = product_block<4>(range, y, y0);
+    }
+    for (; y < to; ++y) {
+      range = product_block<1>(range, y, y0);
+    }
+    return range;
+  }
+
   template <int R>
-  LGMD_MEMBER_INLINE void product_block(int y) {
-    const float* s[R + 2];
-    float* product[R];
-    std::int32_t key[R];
-    for (int k = 0; k < R + 2; ++k) {
-      s[k] = s_row(y - 1 + k);
+  LGMD_MEMBER_INLINE int product_block(int range, int y, int y0) {
+    std::int32_t top = std::bit_cast<std::int32_t>(-__builtin_huge_valf());
+    float* product = in_.product + plane_row(y);
+    if (count_ > w_) {
+      products_rows<R, true>(s_ + local(y - y0 + 2), product, column_mask_, count_, stride_, max_abs_ce_, top);
+    } else {
+      products_rows<R, false>(s_ + local(y - y0 + 2), product, column_mask_, count_, stride_, max_abs_ce_, top);
     }
+    // The padding cells after each row get S * Ce = 0 (S is 0 there), as pass 2 expects; the cells the loop ran
+    // past them into belong to later rows, which overwrite them.
     for (int r = 0; r < R; ++r) {
-      product[r] = plane_row(in_.product, y + r);
-      key[r] = order_key(-__builtin_huge_valf());
+      product[r * stride_ + w_] = 0.0f;
+      product[r * stride_ + w_ + 1] = 0.0f;
     }
-    product_rows<R>(s, product, w_, max_abs_bits_, key);
-    for (int r = 0; r < R; ++r) {
-      in_.row_max[y + r] = std::bit_cast<float>(order_key(std::bit_cast<float>(key[r])));
-    }
+    in_.ranges[range] = ProductRange{y, y + R, top};
+    return range + 1;
+  }
+
+  // The band's last two S rows become local rows 0 and 1 of the next band.
+  LGMD_MEMBER_INLINE void slide(int rows) {
+    std::memmove(s_, s_ + local(rows) - kLead, static_cast<std::size_t>(2 * stride_ + kLead) * sizeof(float));
   }
 
   const FastFrame& in_;
+  const FastLayout& layout_;
   int w_;
   int h_;
+  int b_;
   ptrdiff_t stride_;
-  float* p_ring_;
-  float* s_ring_;
-  float* zero_;
-  float* e_rows_;  // E_f of the block's rows
-  int p_done_ = 0;
-  int products_done_ = 0;
-  std::uint32_t max_abs_bits_ = 0;
+  ptrdiff_t count_;  // cells of a row the loops walk (whole vectors)
+  float* s_ = nullptr;
+  std::uint32_t* column_mask_ = nullptr;
+  std::uint32_t max_abs_ce_ = 0;
   FastSums sums_;
 };
 
 }  // namespace
 
-std::size_t fast_scratch_floats(Size size) {
-  return static_cast<std::size_t>((kPRingRows + kSRingRows + 1 + kBlockRows) * ring_stride(size));
+FastLayout::FastLayout(Size size) : width(size.width), height(size.height), stride(size.width + 2) {
+  // A band buffer (S: 4 bytes per cell and row) of about 16 KiB, so that it stays in the L1 cache with the P
+  // rows the band reads; 4 to 64 rows.
+  constexpr ptrdiff_t kBudget = 16384;
+  const ptrdiff_t rows = kBudget / (4 * stride) - 3;
+  band_rows = static_cast<int>(std::clamp<ptrdiff_t>(rows, 4, 64) / 4 * 4);  // whole blocks of summation_rows
 }
 
-LGMD_DISPATCH FastSums fast_pass1(const FastFrame& in) {
-  return in.rule == SRule::literal ? Pass1<SRule::literal>(in).run() : Pass1<SRule::rectified>(in).run();
+std::size_t FastLayout::plane_cells() const {
+  return buffer_cells(stride, height + 2 * kMarginRows);  // margins and the slack that loops may read past
+}
+
+int FastLayout::ranges() const {
+  return height;  // at most one per row
+}
+
+std::ptrdiff_t FastLayout::row_cells() const {
+  return (width + 15) / 16 * 16;  // whole vectors of the narrower clones; loops run past the row to get there
+}
+
+std::size_t FastLayout::scratch_bytes() const {
+  return align64(buffer_cells(stride, band_rows + 3) * 4) + align64(static_cast<std::size_t>(row_cells()) * 4);
+}
+
+LGMD_DISPATCH FastSums fast_pass1(const FastLayout& layout, const FastFrame& in) {
+  return in.rule == SRule::literal ? Pass1<SRule::literal>(layout, in).run()
+                                   : Pass1<SRule::rectified>(layout, in).run();
 }
 
 namespace {
 
 // Sum of |G| over G >= t_de in cell order, exactly as the reference adds them.
-LGMD_ALWAYS_INLINE double k_in_order(const float* product, const float* row_max, Size size, float inv_omega,
-                                     float t_de) {
-  const int w = size.width;
+double k_in_order(const FastLayout& layout, const float* product, const ProductRange* ranges, float inv_omega,
+                  float t_de) {
   double k = 0.0;
-  for (int y = 0; y < size.height; ++y) {
-    if (!(row_max[y] * inv_omega >= t_de)) {
+  for (int r = 0; r < layout.ranges(); ++r) {
+    const ProductRange& range = ranges[r];
+    // x -> x * inv_omega is monotone: no cell of a range whose largest product fails this test reaches T_de.
+    if (range.begin >= range.end || !(std::bit_cast<float>(range.max_bits) * inv_omega >= t_de)) {
       continue;
     }
-    const float* p = product + static_cast<ptrdiff_t>(y) * w;
-    for (int x = 0; x < w; ++x) {
-      const float g = p[x] * inv_omega;
-      if (g >= t_de) {
-        k += static_cast<double>(std::fabs(g));
+    for (int y = range.begin; y < range.end; ++y) {
+      const float* p = product + layout.row(y);
+      for (int x = 0; x < layout.width; ++x) {
+        const float g = p[x] * inv_omega;
+        if (g >= t_de) {
+          k += static_cast<double>(std::fabs(g));
+        }
       }
     }
   }
@@ -366,25 +375,30 @@ LGMD_ALWAYS_INLINE double k_in_order(const float* product, const float* row_max,
 
 }  // namespace
 
-// G_f = (S_f * Ce_f) * inv_omega rounds exactly as the reference's s * ce * inv_omega. Rows whose largest product
-// cannot reach T_de are skipped (x -> x * inv_omega is monotone). K must equal the reference's in-order double
-// sum bit for bit. Every term |G| >= T_de >= 2^e is a float, hence a multiple of q = 2^(e-23); while all sums stay
-// below 2^53 q, every partial sum is exact in double, in any order, so the in-order sum is the exact sum and
-// any other order gives the same bits (fast_k.cpp). Otherwise (T_de = 0 or a huge K) the terms are added in order.
-LGMD_DISPATCH double fast_pass2(const float* product, const float* row_max, Size size, float inv_omega, float t_de) {
+// G_f = (S_f * Ce_f) * inv_omega rounds exactly as the reference's s * ce * inv_omega. K must equal the
+// reference's in-order double sum bit for bit. Every term |G| >= T_de >= 2^e is a float, hence a multiple of
+// q = 2^(e-23); while all sums stay below 2^53 q, every partial sum is exact in double, in any order, so the
+// in-order sum is the exact sum and any other order gives the same bits (fast_k.cpp). Otherwise (T_de = 0 or a
+// huge K) the terms are added in order.
+double fast_pass2(const FastLayout& layout, const float* product, const ProductRange* ranges, float inv_omega,
+                  float t_de) {
   if (t_de > 0.0f) {
     const double exact_below = std::ldexp(1.0, 52 + std::ilogb(t_de) - 23);  // 2^52 q: margin for rounding
-    const double k = fast_k_reassociated(product, row_max, size, inv_omega, t_de);
+    const double k = fast_k_reassociated(layout, product, ranges, inv_omega, t_de);
     if (k < exact_below) {
       return k;
     }
   }
-  return k_in_order(product, row_max, size, inv_omega, t_de);
+  return k_in_order(layout, product, ranges, inv_omega, t_de);
 }
 
-void copy_luma(const FrameView& frame, std::uint8_t* out) {
+void copy_luma(const FastLayout& layout, const FrameView& frame, std::uint8_t* plane) {
   for (int y = 0; y < frame.size.height; ++y) {
-    copy_row(frame, y, out + static_cast<ptrdiff_t>(y) * frame.size.width);
+    const std::uint8_t* row = frame.data + static_cast<ptrdiff_t>(y) * frame.row_pitch;
+    std::uint8_t* out = plane + layout.row(y);
+    for (int x = 0; x < frame.size.width; ++x) {
+      out[x] = row[static_cast<ptrdiff_t>(x) * frame.pixel_stride];
+    }
   }
 }
 

@@ -1,5 +1,8 @@
-// The lateral-inhibition weights w_I of model.md step 3 (0.25 / distance, centre 0).
+// The lateral-inhibition weights w_I of model.md step 3 (0.25 / distance, centre 0), and the float arithmetic of
+// one cell's I, S and Ce that the reference and the fast path share, so that both round alike.
 #pragma once
+
+#include <cstdint>
 
 namespace lgmd::detail {
 
@@ -18,5 +21,25 @@ inline constexpr float kInhibition[5][5] = {
     {kWKnight, kWDiag, kWNear, kWDiag, kWKnight},
     {kWCorner, kWKnight, kWFar, kWKnight, kWCorner},
 };
+
+// Far = Near / 2 and Corner = Diag / 2 exactly (in float too: halving is exact), so
+//   I = Near*near + Far*far + Diag*diag + Corner*corner + Knight*knight
+//     = (2*near + far) / 8 + Corner * (2*diag + corner) + Knight * knight,
+// where near, far, diag, corner, knight are the sums of P_{f-1} over the cells at each distance class. P is
+// integral (a difference of 8-bit frames), so those class sums are exact integers (|sum| <= 8 * 255) whatever
+// order they are added in, and I costs three products and two adds, each rounded once, in this fixed order.
+static_assert(kWFar * 2.0f == kWNear && kWCorner * 2.0f == kWDiag);
+
+/// I of one cell from its integer class sums: near_far = 2*near + far, diag_corner = 2*diag + corner.
+inline float inhibition_of(std::int32_t near_far, std::int32_t diag_corner, std::int32_t knight) {
+  return (static_cast<float>(near_far) * 0.125f + static_cast<float>(diag_corner) * kWCorner) +
+         static_cast<float>(knight) * kWKnight;
+}
+
+/// Ce of one cell from the three row sums r(x) = (S(x-1) + S(x)) + S(x+1) above, at and below it:
+/// the 3 x 3 box sum is added as rows, then scaled by the float nearest 1/9.
+inline float grouping_coefficient_of(float above, float at, float below) {
+  return ((above + at) + below) * (1.0f / 9.0f);
+}
 
 }  // namespace lgmd::detail

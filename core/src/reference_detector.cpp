@@ -1,9 +1,11 @@
-// Float reference path of the LGMD network, one function per layer, in model.md's order (the lead's original
-// detector, kept verbatim as the yardstick for the fast path).
+// Float reference path of the LGMD network, one plain function per layer, in model.md's order: the readable
+// yardstick the fast path (detector.cpp) must equal bit for bit. I and Ce are added in the order
+// inhibition_kernel.hpp fixes (integer class sums for I, row sums for Ce), which the fast path shares.
 #include "lgmd/core/reference_detector.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "inhibition_kernel.hpp"
 #include "lgmd/core/detector.hpp"
@@ -31,20 +33,21 @@ void reference_photoreceptor(const FrameView& frame, float* luma_prev, float* p,
 void reference_inhibition(const float* p_prev, float* inh, Size size) {
   const int w = size.width;
   const int h = size.height;
+  // P_{f-1} at (x, y) as the integer it is, 0 outside the frame (zero padding [choice]).
+  const auto at = [&](int x, int y) -> std::int32_t {
+    if (x < 0 || x >= w || y < 0 || y >= h) return 0;
+    return static_cast<std::int32_t>(p_prev[static_cast<std::ptrdiff_t>(y) * w + x]);
+  };
   for (int y = 0; y < h; ++y) {
-    const int j0 = std::max(-2, -y);
-    const int j1 = std::min(2, h - 1 - y);
     for (int x = 0; x < w; ++x) {
-      const int i0 = std::max(-2, -x);
-      const int i1 = std::min(2, w - 1 - x);
-      float sum = 0.0f;
-      for (int j = j0; j <= j1; ++j) {
-        const float* row = p_prev + static_cast<std::ptrdiff_t>(y + j) * w + x;
-        for (int i = i0; i <= i1; ++i) {
-          sum += row[i] * kInhibition[j + 2][i + 2];
-        }
-      }
-      inh[static_cast<std::ptrdiff_t>(y) * w + x] = sum;
+      // The kernel's distance classes (inhibition_kernel.hpp): exact integer sums.
+      const std::int32_t near = at(x - 1, y) + at(x + 1, y) + at(x, y - 1) + at(x, y + 1);
+      const std::int32_t far = at(x - 2, y) + at(x + 2, y) + at(x, y - 2) + at(x, y + 2);
+      const std::int32_t diag = at(x - 1, y - 1) + at(x + 1, y - 1) + at(x - 1, y + 1) + at(x + 1, y + 1);
+      const std::int32_t corner = at(x - 2, y - 2) + at(x + 2, y - 2) + at(x - 2, y + 2) + at(x + 2, y + 2);
+      const std::int32_t knight = at(x - 1, y - 2) + at(x + 1, y - 2) + at(x - 2, y - 1) + at(x + 2, y - 1) +
+                                  at(x - 2, y + 1) + at(x + 2, y + 1) + at(x - 1, y + 2) + at(x + 1, y + 2);
+      inh[static_cast<std::ptrdiff_t>(y) * w + x] = inhibition_of(2 * near + far, 2 * diag + corner, knight);
     }
   }
 }
@@ -67,21 +70,15 @@ void reference_summation(const float* e, const float* inh, float* s, std::size_t
 float reference_grouping_coefficient(const float* s, float* ce, Size size) {
   const int w = size.width;
   const int h = size.height;
+  const auto at = [&](int x, int y) {
+    return x < 0 || x >= w || y < 0 || y >= h ? 0.0f : s[static_cast<std::ptrdiff_t>(y) * w + x];
+  };
+  // r(x, y) = (S(x-1, y) + S(x, y)) + S(x+1, y), the box sum's rows.
+  const auto row_sum = [&](int x, int y) { return y < 0 || y >= h ? 0.0f : (at(x - 1, y) + at(x, y)) + at(x + 1, y); };
   float max_abs = 0.0f;
   for (int y = 0; y < h; ++y) {
-    const int j0 = std::max(-1, -y);
-    const int j1 = std::min(1, h - 1 - y);
     for (int x = 0; x < w; ++x) {
-      const int i0 = std::max(-1, -x);
-      const int i1 = std::min(1, w - 1 - x);
-      float sum = 0.0f;
-      for (int j = j0; j <= j1; ++j) {
-        const float* row = s + static_cast<std::ptrdiff_t>(y + j) * w + x;
-        for (int i = i0; i <= i1; ++i) {
-          sum += row[i];
-        }
-      }
-      const float value = sum * (1.0f / 9.0f);
+      const float value = grouping_coefficient_of(row_sum(x, y - 1), row_sum(x, y), row_sum(x, y + 1));
       ce[static_cast<std::ptrdiff_t>(y) * w + x] = value;
       max_abs = std::max(max_abs, std::fabs(value));
     }

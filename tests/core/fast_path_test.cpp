@@ -1,6 +1,7 @@
 // The fast Detector against the plain ReferenceDetector: on random and structured frame sequences at several
 // sizes, every record must be identical (the fast path does the same float operations per cell in the same
-// order, and sums K only where that is exact), and so must the layer maps.
+// order, and sums K only where that is exact), and so must the layer maps. How close both are to model.md
+// evaluated in double precision is rounding_bound_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -101,7 +102,10 @@ void expect_same(Size size, const Frames& frames, const Params& params, int map_
   testing::Test::RecordProperty("spikes", spikes);
 }
 
-const Size kSizes[] = {{5, 5}, {6, 5}, {5, 9}, {7, 11}, {17, 13}, {33, 8}, {99, 72}, {100, 7}, {161, 121}};
+// Small, odd and paper sizes; heights that end pass 1's last band (FastLayout::band_rows: 64 rows when narrow,
+// 9 at 640 wide) with 1, 2 or many rows.
+const Size kSizes[] = {{5, 5},   {6, 5},     {5, 9},  {7, 11}, {17, 13},  {33, 8},   {99, 72},
+                       {100, 7}, {161, 121}, {5, 65}, {7, 66}, {640, 10}, {640, 11}, {300, 129}};
 
 TEST(FastPath, NoiseMatchesReferenceAtManySizes) {
   std::uint32_t seed = 1;

@@ -24,7 +24,7 @@ inline constexpr int kMaxFrameSide = 8192;
 /// rows through small buffers and does not write the layer maps (see below).
 class Detector {
  public:
-  /// Floats of workspace needed for frames of `size` (7 maps of width * height).
+  /// Floats of workspace needed for frames of `size` (about 7.2 maps of width * height).
   static std::size_t workspace_floats(Size size);
 
   /// Checks the size and the parameters, then builds a detector in its reset state.
@@ -57,7 +57,7 @@ class Detector {
   [[nodiscard]] MapView g() const { return map(kG); }    ///< G_f before the T_de threshold
 
  private:
-  enum MapIndex : int { kLuma = 0, kP, kPPrev, kI, kS, kCe, kG, kMapCount };
+  enum MapIndex : int { kP = 0, kPPrev, kI, kS, kCe, kG, kMapCount };
 
   [[nodiscard]] MapView map(int index) const {
     if (!maps_current_) {
@@ -71,8 +71,14 @@ class Detector {
   Params params_{};
   Size size_{};
   float* maps_[kMapCount] = {};
-  // L_{f-1}, L_{f-2}, L_{f-3} for the next step f, packed 8-bit planes inside the kLuma map.
-  std::uint8_t* luma_[3] = {};
+  // L_{f-1} and the plane for L_f, 8-bit with zero padding (fast_pass.hpp's layout), and likewise P_{f-1}
+  // and the plane for P_f, 16-bit.
+  std::uint8_t* luma_[2] = {};
+  std::int16_t* p_planes_[2] = {};
+  std::uint64_t abs_p_sum_ = 0;  // sum |P_{f-1}| for the next step's FFI
+  float* product_ = nullptr;     // S * Ce of the last step, padded; holds the G map after map accessors
+  void* ranges_ = nullptr;       // pass 1's row ranges of the product plane
+  void* scratch_ = nullptr;      // pass 1's band buffers; holds the maps P..Ce after map accessors
   std::uint32_t frame_index_ = 0;
   int spike_run_ = 0;
   mutable bool maps_current_ = true;
