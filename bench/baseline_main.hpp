@@ -87,11 +87,11 @@ int baseline_main(int argc, char** argv, const char* name) {
     Detector core;
     if (check) core = *Detector::create(size, Params{}, workspace);
     Agreement agreement;
-    io::GrayImage image;
-    while (source->read(image)) {
-      const Record record = model.step(image.pixels.data());
+    FrameView frame;  // packed rows: Y4M, images and video all give width-byte rows
+    while (source->read_view(frame)) {
+      const Record record = model.step(frame.data);
       writer.write(record);
-      if (check) agreement.add(record, *core.step(image.view()));
+      if (check) agreement.add(record, *core.step(frame));
     }
     writer.flush();
     if (out != stdout) std::fclose(out);

@@ -1,5 +1,6 @@
 #include "input_file.hpp"
 
+#include <sys/mman.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -30,15 +31,38 @@ InputFile::InputFile(const std::string& path) : name_(path == "-" ? "stdin" : pa
       const auto start = static_cast<std::uint64_t>(at > 0 ? at : 0);
       const auto size = static_cast<std::uint64_t>(st.st_size);
       file_size_ = size > start ? size - start : 0;
+      // Map files read from their start (not a stdin redirected to a file partly read); mmap of 0 bytes fails.
+      if (owns_ && start == 0 && size > 0 && size <= SIZE_MAX) {
+        void* at_map = ::mmap(nullptr, static_cast<std::size_t>(size), PROT_READ, MAP_PRIVATE, ::fileno(file_), 0);
+        if (at_map != MAP_FAILED) {
+          (void)::madvise(at_map, static_cast<std::size_t>(size), MADV_SEQUENTIAL);
+          map_ = static_cast<const std::uint8_t*>(at_map);
+          map_size_ = static_cast<std::size_t>(size);
+        }
+      }
     }
   }
 }
 
 InputFile::~InputFile() {
+  if (map_ != nullptr) ::munmap(const_cast<std::uint8_t*>(map_), map_size_);  // NOLINT: munmap takes void*
   if (owns_) std::fclose(file_);
 }
 
+const std::uint8_t* InputFile::view(std::size_t count, std::size_t& got) {
+  const std::uint8_t* at = map_ + consumed_;
+  got = std::min<std::size_t>(count, map_size_ - static_cast<std::size_t>(consumed_));
+  consumed_ += got;
+  return at;
+}
+
 std::size_t InputFile::read(void* out, std::size_t count) {
+  if (map_ != nullptr) {
+    std::size_t got = 0;
+    const std::uint8_t* from = view(count, got);
+    std::memcpy(out, from, got);
+    return got;
+  }
   const std::size_t got = std::fread(out, 1, count, file_);
   consumed_ += got;
   if (got < count && std::ferror(file_)) throw input_error(name_, std::string("read error: ") + std::strerror(errno));
@@ -61,6 +85,11 @@ std::size_t InputFile::read_into(std::vector<std::uint8_t>& out, std::size_t at,
 }
 
 std::size_t InputFile::skip(std::size_t count) {
+  if (map_ != nullptr) {
+    std::size_t got = 0;
+    (void)view(count, got);
+    return got;
+  }
   std::array<std::uint8_t, 16384> scratch{};
   std::size_t got = 0;
   while (got < count) {
@@ -73,6 +102,10 @@ std::size_t InputFile::skip(std::size_t count) {
 }
 
 int InputFile::get() {
+  if (map_ != nullptr) {
+    if (consumed_ >= map_size_) return -1;
+    return map_[consumed_++];
+  }
   const int c = std::getc(file_);
   if (c == EOF) {
     if (std::ferror(file_)) throw input_error(name_, std::string("read error: ") + std::strerror(errno));

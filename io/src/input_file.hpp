@@ -1,4 +1,6 @@
-// Internal: an input byte stream from a file or stdin ("-"), read in exact-sized pieces.
+// Internal: an input byte stream from a file or stdin ("-"), read in exact-sized pieces. A regular file is
+// memory-mapped (read-only), so that frames can be handed out in place (view()) instead of copied; pipes,
+// devices and files that cannot be mapped are read through stdio.
 #pragma once
 
 #include <cstddef>
@@ -29,6 +31,11 @@ class InputFile {
   std::size_t skip(std::size_t count);
   /// Next byte, or -1 at end of file. Throws InputError on a read error.
   int get();
+  /// Whether the input is memory-mapped, so that view() works.
+  [[nodiscard]] bool mapped() const { return map_ != nullptr; }
+  /// With mapped(): the next up to `count` bytes in place (valid while this object lives); `got` is how many
+  /// there were (fewer only at end of file).
+  const std::uint8_t* view(std::size_t count, std::size_t& got);
 
   /// Bytes left to read when the input is a regular file, else nullopt (pipes, devices).
   [[nodiscard]] std::optional<std::uint64_t> remaining() const;
@@ -40,6 +47,8 @@ class InputFile {
   bool owns_ = false;
   std::optional<std::uint64_t> file_size_;
   std::uint64_t consumed_ = 0;
+  const std::uint8_t* map_ = nullptr;  // the whole file when mapped; consumed_ is the position in it
+  std::size_t map_size_ = 0;
 };
 
 }  // namespace lgmd::io::detail

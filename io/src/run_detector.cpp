@@ -1,5 +1,7 @@
 #include "lgmd/io/run_detector.hpp"
 
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -19,16 +21,18 @@ namespace {
 template <typename DetectorT, typename Word, std::size_t (*kWords)(Size)>
 std::int64_t run(FrameSource& source, const Params& params, const std::function<void(const Record&)>& on_record) {
   const SourceInfo& info = source.info();
-  std::vector<Word> workspace(kWords(info.size));
-  Expected<DetectorT> made = DetectorT::create(info.size, params, workspace);
+  // Not zeroed: the detector clears what it needs, and pages it never touches are never faulted in.
+  const std::size_t words = kWords(info.size);
+  const std::unique_ptr<Word[]> storage = std::make_unique_for_overwrite<Word[]>(words);
+  Expected<DetectorT> made = DetectorT::create(info.size, params, std::span<Word>(storage.get(), words));
   if (!made) {
     fail(info.name + ": ", made.error());
   }
   DetectorT& detector = *made;
-  GrayImage image;
+  FrameView frame;
   std::int64_t frames = 0;
-  while (source.read(image)) {
-    Expected<Record> record = detector.step(image.view());
+  while (source.read_view(frame)) {
+    Expected<Record> record = detector.step(frame);
     if (!record) {
       fail(info.name + ": frame " + std::to_string(frames) + ": ", record.error());
     }

@@ -143,6 +143,24 @@ class Y4mSource final : public FrameSource {
     return true;
   }
 
+  bool read_view(FrameView& out) override {
+    if (!file_.mapped()) return FrameSource::read_view(out);
+    if (!read_frame_line()) return false;
+    const std::size_t total = header_.frame_bytes();
+    const std::size_t luma =
+        static_cast<std::size_t>(header_.size.width) * static_cast<std::size_t>(header_.size.height);
+    std::size_t got = 0;
+    const std::uint8_t* pixels = file_.view(luma, got);
+    if (got == luma) got += file_.skip(total - luma);
+    if (got < total) {
+      throw frame_error(info_.name, next_,
+                        "truncated frame (" + std::to_string(got) + " of " + std::to_string(total) + " bytes)");
+    }
+    out = FrameView::gray(pixels, header_.size);
+    ++next_;
+    return true;
+  }
+
  private:
   std::string read_stream_header() {
     std::string line;

@@ -47,8 +47,19 @@ class FrameSource {
   /// Reads the next frame into `out`. Returns false at the clean end of the stream; throws
   /// InputError on malformed data (a truncated last frame is an error, not an end).
   virtual bool read(GrayImage& out) = 0;
+  /// Like read(), but gives a view of the frame that stays valid until the next read or read_view, so a
+  /// source that holds the frame already (a memory-mapped Y4M file) need not copy it; the others read into
+  /// a buffer of their own.
+  virtual bool read_view(FrameView& out) {
+    if (!read(view_frame_)) return false;
+    out = view_frame_.view();
+    return true;
+  }
   /// Index of the next frame read() will return (0-based), for error messages.
   [[nodiscard]] virtual std::int64_t next_frame() const = 0;
+
+ private:
+  GrayImage view_frame_;  // read_view's buffer for sources that have none
 };
 
 /// How to open an input.
