@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "create_checks.hpp"
 #include "fast_pass.hpp"
 #include "record_logic.hpp"
 #include "reference_layers.hpp"
@@ -59,17 +60,10 @@ std::size_t Detector::workspace_floats(Size size) {
 }
 
 Expected<Detector> Detector::create(Size size, const Params& params, std::span<float> workspace) {
-  if (size.width < kMinFrameSide || size.height < kMinFrameSide) {
-    return Error{"frame size", "must be at least 5 x 5"};
-  }
-  if (size.width > kMaxFrameSide || size.height > kMaxFrameSide) {
-    return Error{"frame size", "must be at most 8192 x 8192"};
-  }
-  if (Expected<bool> ok = validate(params); !ok) {
+  if (Expected<bool> ok = detail::check_create(size, params, workspace.size(), workspace_floats(size),
+                                               "is smaller than Detector::workspace_floats(size)");
+      !ok) {
     return ok.error();
-  }
-  if (workspace.size() < workspace_floats(size)) {
-    return Error{"workspace", "is smaller than Detector::workspace_floats(size)"};
   }
   Detector detector;
   detector.params_ = params;

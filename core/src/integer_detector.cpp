@@ -8,6 +8,7 @@
 #include <string_view>
 #include <utility>
 
+#include "create_checks.hpp"
 #include "lgmd/core/detector.hpp"
 
 namespace lgmd {
@@ -165,11 +166,8 @@ Expected<bool> IntegerDetector::derive(const Params& params) {
 }
 
 Expected<IntegerDetector> IntegerDetector::create(Size size, const Params& params, std::span<std::int32_t> workspace) {
-  if (size.width < kMinFrameSide || size.height < kMinFrameSide) {
-    return Error{"frame size", "must be at least 5 x 5"};
-  }
-  if (size.width > kMaxFrameSide || size.height > kMaxFrameSide) {
-    return Error{"frame size", "must be at most 8192 x 8192"};
+  if (Expected<bool> ok = detail::check_frame_size(size); !ok) {
+    return ok.error();
   }
   if (workspace.size() < workspace_words(size)) {
     return Error{"workspace", "is smaller than IntegerDetector::workspace_words(size)"};

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "create_checks.hpp"
 #include "inhibition_kernel.hpp"
 #include "lgmd/core/detector.hpp"
 #include "record_logic.hpp"
@@ -116,17 +117,10 @@ std::size_t ReferenceDetector::workspace_floats(Size size) {
 }
 
 Expected<ReferenceDetector> ReferenceDetector::create(Size size, const Params& params, std::span<float> workspace) {
-  if (size.width < kMinFrameSide || size.height < kMinFrameSide) {
-    return Error{"frame size", "must be at least 5 x 5"};
-  }
-  if (size.width > kMaxFrameSide || size.height > kMaxFrameSide) {
-    return Error{"frame size", "must be at most 8192 x 8192"};
-  }
-  if (Expected<bool> ok = validate(params); !ok) {
+  if (Expected<bool> ok = detail::check_create(size, params, workspace.size(), workspace_floats(size),
+                                               "is smaller than ReferenceDetector::workspace_floats(size)");
+      !ok) {
     return ok.error();
-  }
-  if (workspace.size() < workspace_floats(size)) {
-    return Error{"workspace", "is smaller than ReferenceDetector::workspace_floats(size)"};
   }
   ReferenceDetector detector;
   detector.params_ = params;

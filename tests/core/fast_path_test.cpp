@@ -11,6 +11,7 @@
 
 #include "lgmd/core/detector.hpp"
 #include "lgmd/core/reference_detector.hpp"
+#include "test_frames.hpp"
 
 namespace lgmd {
 namespace {
@@ -19,12 +20,7 @@ using Frames = std::vector<std::vector<std::uint8_t>>;
 
 // Uniform noise: every layer busy, many cells past T_de.
 Frames noise(Size size, int count, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  Frames frames(count, std::vector<std::uint8_t>(static_cast<std::size_t>(size.width * size.height)));
-  for (auto& f : frames) {
-    for (auto& px : f) px = static_cast<std::uint8_t>(rng());
-  }
-  return frames;
+  return test::noise_frames(size, count, seed);
 }
 
 // A dark square growing on a bright background (a looming object), with mild noise.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "lgmd/core/detector.hpp"
+#include "test_frames.hpp"
 
 namespace lgmd {
 namespace {
@@ -119,12 +120,7 @@ Frames looming_disc(Size size, int count, std::uint32_t seed) {
 }
 
 Frames noise(Size size, int count, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  Frames frames(count, std::vector<std::uint8_t>(static_cast<std::size_t>(size.width * size.height)));
-  for (auto& f : frames) {
-    for (auto& px : f) px = static_cast<std::uint8_t>(rng());
-  }
-  return frames;
+  return test::noise_frames(size, count, seed);
 }
 
 struct Deviation {

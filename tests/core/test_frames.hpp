@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "lgmd/core/detector.hpp"
@@ -16,6 +17,17 @@ struct Frame {
   std::uint8_t& at(int x, int y) { return pixels[static_cast<std::size_t>(y * size.width + x)]; }
   [[nodiscard]] FrameView view() const { return FrameView::gray(pixels.data(), size); }
 };
+
+/// `count` frames of uniform 8-bit noise (every layer busy, many cells past T_de), reproducible from `seed`.
+inline std::vector<std::vector<std::uint8_t>> noise_frames(Size size, int count, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::vector<std::vector<std::uint8_t>> frames(
+      static_cast<std::size_t>(count), std::vector<std::uint8_t>(static_cast<std::size_t>(size.width * size.height)));
+  for (auto& f : frames) {
+    for (auto& px : f) px = static_cast<std::uint8_t>(rng());
+  }
+  return frames;
+}
 
 /// A detector that owns its workspace, for tests.
 struct OwnedDetector {

@@ -24,7 +24,8 @@ inline constexpr int kMaxFrameSide = 8192;
 /// rows through small buffers and does not write the layer maps (see below).
 class Detector {
  public:
-  /// Floats of workspace needed for frames of `size` (about 7.2 maps of width * height).
+  /// Floats of workspace needed for frames of `size` (about 7.5 maps of width * height; a step touches
+  /// about 2.5 of them, the rest holds the layer maps when they are asked for).
   static std::size_t workspace_floats(Size size);
 
   /// Checks the size and the parameters, then builds a detector in its reset state.
