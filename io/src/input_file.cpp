@@ -53,7 +53,21 @@ const std::uint8_t* InputFile::view(std::size_t count, std::size_t& got) {
   const std::uint8_t* at = map_ + consumed_;
   got = std::min<std::size_t>(count, map_size_ - static_cast<std::size_t>(consumed_));
   consumed_ += got;
+  populate_ahead();
   return at;
+}
+
+void InputFile::populate_ahead() {
+#ifndef MADV_POPULATE_READ
+#define MADV_POPULATE_READ 22  // Linux 5.14; older kernels refuse it with EINVAL, which is harmless
+#endif
+  // Page-table entries for the next 8 MiB in one call: much cheaper than a fault per 64 KiB while reading.
+  constexpr std::size_t kAhead = std::size_t{8} << 20;
+  if (populated_ >= map_size_ || consumed_ + kAhead / 2 < populated_) return;
+  const std::size_t from = std::max<std::size_t>(populated_, static_cast<std::size_t>(consumed_)) & ~std::size_t{4095};
+  const std::size_t to = std::min(map_size_, from + kAhead);
+  (void)::madvise(const_cast<std::uint8_t*>(map_) + from, to - from, MADV_POPULATE_READ);  // NOLINT: void*
+  populated_ = to;
 }
 
 std::size_t InputFile::read(void* out, std::size_t count) {

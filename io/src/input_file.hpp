@@ -47,8 +47,11 @@ class InputFile {
   bool owns_ = false;
   std::optional<std::uint64_t> file_size_;
   std::uint64_t consumed_ = 0;
+  void populate_ahead();
+
   const std::uint8_t* map_ = nullptr;  // the whole file when mapped; consumed_ is the position in it
   std::size_t map_size_ = 0;
+  std::size_t populated_ = 0;  // mapped bytes before this have their page-table entries
 };
 
 }  // namespace lgmd::io::detail
