@@ -1,6 +1,7 @@
 // Time per frame of the core's float path at the paper's and common camera resolutions.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -23,15 +24,47 @@ std::vector<std::vector<std::uint8_t>> noise_frames(lgmd::Size size) {
   return frames;
 }
 
-template <typename Detector>
+// A looming scene: a dark disc growing over a textured background that drifts sideways, 60 frames (then again).
+// Most cells change a little, few pass T_de: the typical case, where noise is the worst.
+std::vector<std::vector<std::uint8_t>> looming_frames(lgmd::Size size) {
+  std::mt19937 rng(2);
+  std::vector<std::uint8_t> texture(static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height));
+  for (auto& t : texture) {
+    t = static_cast<std::uint8_t>(100 + rng() % 80);
+  }
+  std::vector<std::vector<std::uint8_t>> frames;
+  for (int f = 0; f < 60; ++f) {
+    std::vector<std::uint8_t> frame(texture.size());
+    const double radius = 2.0 + 0.008 * f * f * std::min(size.width, size.height) / 60.0;
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) {
+        const double dx = x - size.width / 2.0;
+        const double dy = y - size.height / 2.0;
+        const auto k = static_cast<std::size_t>(y * size.width + x);
+        const auto t = static_cast<std::size_t>(y * size.width + (x + f) % size.width);
+        frame[k] = dx * dx + dy * dy < radius * radius ? std::uint8_t{20} : texture[t];
+      }
+    }
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+// This machine shares its cores with other virtual machines: repeat each benchmark and report the fastest
+// repetition too (min), the least disturbed estimate of what one core does, beside mean and median.
+double fastest(const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
+}
+
+template <typename Detector, auto kFrames = &noise_frames>
 void step_frames(benchmark::State& state) {
   const lgmd::Size size{static_cast<int>(state.range(0)), static_cast<int>(state.range(1))};
   std::vector<float> workspace(Detector::workspace_floats(size));
   Detector detector = *Detector::create(size, lgmd::Params{}, workspace);
-  const auto frames = noise_frames(size);
+  const auto frames = kFrames(size);
   std::size_t k = 0;
   for (auto _ : state) {
-    auto record = detector.step(lgmd::FrameView::gray(frames[k++ & 1U].data(), size));
+    auto record = detector.step(lgmd::FrameView::gray(frames[k++ % frames.size()].data(), size));
     benchmark::DoNotOptimize(record);
   }
   state.SetItemsProcessed(state.iterations());
@@ -42,13 +75,12 @@ void BM_DetectorStep(benchmark::State& state) {
   const double cells = static_cast<double>(state.range(0)) * static_cast<double>(state.range(1));
   const auto iterations = static_cast<double>(state.iterations());
   state.counters["cells"] = cells;
-  // Work model of the fast path (docs/performance.md), per cell: 19 float operations (I: 3 conversions,
-  // 3 products, 2 adds; E: 1 conversion; S: 3 and a mask; Ce: 2 adds and 1 product; S * Ce 1; G and K 2) and
-  // 15 16-bit integer operations (P, pair sums, class sums), the latter at twice the float lanes; and 12 bytes
-  // of memory traffic (read L_f, L_{f-1}, L_{f-2}; write L_f's copy; write S * Ce and read it back in pass 2).
-  state.counters["Gop/s"] =
-      benchmark::Counter((19.0 + 15.0 / 2.0) * cells * iterations / 1e9, benchmark::Counter::kIsRate);
-  state.counters["GB/s"] = benchmark::Counter(12.0 * cells * iterations / 1e9, benchmark::Counter::kIsRate);
+  // Work model of the fast path (docs/performance.md), per cell: 4.5 vector instructions in its AVX-512 clone
+  // (counted in the disassembly of its loops: I and S 2.4, Ce and S * Ce 1.1, E 0.55, K 0.5 on noise), nearly all
+  // on the two 512-bit vector ports; and 15 bytes of memory traffic (read L_f, L_{f-1} and the 16-bit P_{f-1};
+  // write L_f's copy, the 16-bit E_f and S * Ce, and read S * Ce back in pass 2).
+  state.counters["Gvec/s"] = benchmark::Counter(4.5 * cells * iterations / 1e9, benchmark::Counter::kIsRate);
+  state.counters["GB/s"] = benchmark::Counter(15.0 * cells * iterations / 1e9, benchmark::Counter::kIsRate);
 }
 
 BENCHMARK(BM_DetectorStep)
@@ -59,14 +91,38 @@ BENCHMARK(BM_DetectorStep)
     ->Args({1280, 720})
     ->Args({1920, 1080})
     ->Unit(benchmark::kMicrosecond)
-    ->MeasureProcessCPUTime();
+    ->MeasureProcessCPUTime()
+    ->Repetitions(8)
+    ->ReportAggregatesOnly(true)
+    ->ComputeStatistics("min", fastest);
+
+// The same detector on the looming scene.
+void BM_DetectorStepLooming(benchmark::State& state) {
+  step_frames<lgmd::Detector, &looming_frames>(state);
+}
+
+BENCHMARK(BM_DetectorStepLooming)
+    ->Args({99, 72})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMicrosecond)
+    ->MeasureProcessCPUTime()
+    ->Repetitions(8)
+    ->ReportAggregatesOnly(true)
+    ->ComputeStatistics("min", fastest);
 
 // The plain reference (ReferenceDetector), for the speed-up of the fast path.
 void BM_ReferenceStep(benchmark::State& state) {
   step_frames<lgmd::ReferenceDetector>(state);
 }
 
-BENCHMARK(BM_ReferenceStep)->Args({99, 72})->Args({640, 480})->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_ReferenceStep)
+    ->Args({99, 72})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMicrosecond)
+    ->MeasureProcessCPUTime()
+    ->Repetitions(8)
+    ->ReportAggregatesOnly(true)
+    ->ComputeStatistics("min", fastest);
 
 }  // namespace
 
