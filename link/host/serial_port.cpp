@@ -1,6 +1,7 @@
 #include "lgmd/link/serial_port.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
@@ -129,9 +130,28 @@ std::size_t ByteStream::read_some(std::span<std::uint8_t> out) {
   }
 }
 
+bool ByteStream::wait_readable(int timeout_ms) {
+  pollfd p{fd_, POLLIN, 0};
+  for (;;) {
+    const int ready = ::poll(&p, 1, timeout_ms);
+    if (ready >= 0) {
+      return ready > 0;  // POLLIN, or POLLHUP/POLLERR: read_some returns at once either way
+    }
+    if (errno != EINTR) {
+      fail(name_, std::string("poll failed: ") + errno_text(errno));
+    }
+  }
+}
+
 void ByteStream::drain() {
   if (tty_) {
     ::tcdrain(fd_);
+  }
+}
+
+void ByteStream::discard_input() {
+  if (tty_) {
+    ::tcflush(fd_, TCIFLUSH);
   }
 }
 
@@ -204,7 +224,10 @@ ByteStream open_input(const std::string& path, int baud) {
 
 ByteStream open_output(const std::string& path, int baud) {
   const bool device = path.rfind("/dev/", 0) == 0;
-  return open_tty_or_file(path, device ? O_RDWR : (O_WRONLY | O_CREAT | O_TRUNC), baud, device);
+  // A character device outside /dev/ (socat's link=/tmp/ttyV0) is a port too: read and written, never truncated.
+  struct stat st {};
+  const bool char_device = ::stat(path.c_str(), &st) == 0 && S_ISCHR(st.st_mode);
+  return open_tty_or_file(path, device || char_device ? O_RDWR : (O_WRONLY | O_CREAT | O_TRUNC), baud, device);
 }
 
 }  // namespace lgmd::link

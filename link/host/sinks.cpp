@@ -43,6 +43,19 @@ void SerialSink::write(const Record& record) {
   }
 }
 
+void SerialSink::send(const ParamAck& ack) {
+  std::uint8_t frame[kMaxFrame];
+  stream_.write_all({frame, encoder_.encode(ack, frame)});
+}
+
+void SerialSink::set_param_hash(std::uint32_t param_hash) {
+  if (param_hash != param_hash_) {
+    param_hash_ = param_hash;
+    last_status_ = std::chrono::steady_clock::now();
+    send_status(DetectorState::running);
+  }
+}
+
 void SerialSink::finish() {
   send_status(DetectorState::stopped);
   stream_.drain();

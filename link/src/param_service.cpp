@@ -17,4 +17,16 @@ ParamAck handle(const Params& params, const ParamGet& request) {
   return {request.id, ParamResult::ok, get_param(params, request.id)};
 }
 
+bool handle(Params& params, const Frame& frame, ParamAck& ack) {
+  if (ParamSet set; parse(frame, set)) {
+    ack = handle(params, set);
+    return true;
+  }
+  if (ParamGet get; parse(frame, get)) {
+    ack = handle(params, get);
+    return true;
+  }
+  return false;
+}
+
 }  // namespace lgmd::link

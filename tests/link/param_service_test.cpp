@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace lgmd::link {
@@ -37,6 +38,35 @@ TEST(ParamService, UnknownIdAndGet) {
   EXPECT_EQ(handle(p, ParamGet{9}), (ParamAck{9, ParamResult::ok, 0.0}));  // s_rule literal
   p.s_rule = SRule::rectified;
   EXPECT_EQ(handle(p, ParamGet{9}), (ParamAck{9, ParamResult::ok, 1.0}));
+}
+
+// The frame-level handler answers exactly the request frames, as the typed handlers do.
+TEST(ParamService, HandlesRequestFramesAndNothingElse) {
+  auto frame_of = [](const auto& message) {
+    Encoder encoder;
+    std::uint8_t bytes[kMaxFrame];
+    const std::size_t n = encoder.encode(message, bytes);
+    Frame frame;
+    frame.id = bytes[3];
+    frame.length = bytes[5];
+    std::copy(bytes + kHeaderSize, bytes + n - kCrcSize, frame.payload);
+    return frame;
+  };
+  Params p;
+  ParamAck ack;
+  EXPECT_TRUE(handle(p, frame_of(ParamSet{kTs, 50.0}), ack));
+  EXPECT_EQ(ack, (ParamAck{kTs, ParamResult::ok, 50.0}));
+  EXPECT_EQ(p.T_s, 50.0);
+  EXPECT_TRUE(handle(p, frame_of(ParamSet{kTs, -1.0}), ack));
+  EXPECT_EQ(ack, (ParamAck{kTs, ParamResult::rejected, 50.0}));
+  EXPECT_TRUE(handle(p, frame_of(ParamGet{3}), ack));
+  EXPECT_EQ(ack, (ParamAck{3, ParamResult::ok, 500.0}));
+  const ParamAck before = ack;
+  EXPECT_FALSE(handle(p, frame_of(ParamAck{kTs, ParamResult::ok, 1.0}), ack));
+  EXPECT_FALSE(handle(p, frame_of(Record{}), ack));
+  EXPECT_FALSE(handle(p, frame_of(Status{}), ack));
+  EXPECT_EQ(ack, before);
+  EXPECT_EQ(p.T_s, 50.0);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <array>
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -148,6 +149,77 @@ TEST(Serial, HangUpEndsReading) {
   EXPECT_EQ(port.read_some(buf), 3U);
   delete pty;  // closes the master: the port hangs up
   EXPECT_EQ(port.read_some(buf), 0U);
+}
+
+TEST(Serial, ReadAvailableNeverWaits) {
+  Pty pty;
+  ByteStream port = open_serial(pty.name, 115200);
+  std::uint8_t buf[16];
+  EXPECT_FALSE(port.wait_readable(0));
+  EXPECT_EQ(port.read_available(buf), 0U);  // nothing has arrived: returns at once
+  const std::uint8_t hello[] = {1, 2, 3};
+  ASSERT_EQ(::write(pty.master, hello, 3), 3);
+  EXPECT_TRUE(port.wait_readable(1000));
+  EXPECT_EQ(port.read_available(buf), 3U);
+  EXPECT_EQ(port.read_available(buf), 0U);
+}
+
+// The sink of `lgmd detect --serial` on a tty is duplex: requests are read from the line, acks go
+// out numbered with the records, and a new parameter hash is announced at once.
+TEST(Serial, SinkOnATtyReadsRequestsAndSendsAcks) {
+  Pty pty;
+  SerialSink sink(pty.name, 115200, 1U);
+  EXPECT_TRUE(sink.duplex());
+  std::uint8_t buf[64];
+  EXPECT_EQ(sink.read_available(buf), 0U);
+  const std::uint8_t request[] = {9, 8, 7};
+  ASSERT_EQ(::write(pty.master, request, 3), 3);
+  ASSERT_EQ(::poll(std::array{pollfd{pty.slave, POLLIN, 0}}.data(), 1, 1000), 1);
+  EXPECT_EQ(sink.read_available(buf), 3U);
+  sink.write(Record{});
+  sink.send(ParamAck{4, ParamResult::ok, 40.0});
+  sink.set_param_hash(2U);
+  sink.set_param_hash(2U);  // unchanged: no extra heartbeat
+  sink.finish();
+  Decoder decoder;
+  std::vector<std::uint8_t> ids;
+  std::vector<std::uint32_t> hashes;
+  decoder.feed(read_until_quiet(pty.master, 300), [&](const Frame& f) {
+    ids.push_back(f.id);
+    Status s;
+    if (parse(f, s)) {
+      hashes.push_back(s.param_hash);
+    }
+  });
+  EXPECT_EQ(ids, (std::vector<std::uint8_t>{0x02, 0x01, 0x12, 0x02, 0x02}));
+  EXPECT_EQ(hashes, (std::vector<std::uint32_t>{1U, 2U, 2U}));
+  EXPECT_EQ(decoder.stats().lost_frames, 0U);  // one sequence over results, acks and heartbeats
+}
+
+TEST(Serial, AFileSinkIsNotDuplexAndATtyOutsideDevIsOpenedForReading) {
+  const std::string path = std::string(LGMD_BINARY_DIR) + "/link_serial_duplex.bin";
+  {
+    SerialSink file(path, 115200, 0U);
+    EXPECT_FALSE(file.duplex());
+    std::uint8_t buf[8];
+    EXPECT_EQ(file.read_available(buf), 0U);
+  }
+  std::remove(path.c_str());
+  // socat's link=/tmp/ttyV0: a symlink to a pty is a port, read and written.
+  Pty pty;
+  const std::string link = std::string(LGMD_BINARY_DIR) + "/link_serial_tty_link";
+  std::remove(link.c_str());
+  ASSERT_EQ(::symlink(pty.name.c_str(), link.c_str()), 0);
+  {
+    SerialSink sink(link, 115200, 0U);
+    EXPECT_TRUE(sink.duplex());
+    const std::uint8_t hello[] = {1};
+    ASSERT_EQ(::write(pty.master, hello, 1), 1);
+    ASSERT_EQ(::poll(std::array{pollfd{pty.slave, POLLIN, 0}}.data(), 1, 1000), 1);
+    std::uint8_t buf[8];
+    EXPECT_EQ(sink.read_available(buf), 1U);
+  }
+  std::remove(link.c_str());
 }
 
 TEST(Serial, OneLineErrors) {

@@ -39,8 +39,15 @@ class ByteStream {
   /// Reads what is available (blocking for at least one byte). Returns 0 at the end of a file
   /// or pipe, or when a tty hangs up (the other end of a pseudo-terminal closed).
   std::size_t read_some(std::span<std::uint8_t> out);
+  /// Waits up to `timeout_ms` (0: not at all, -1: forever) until read_some would not block: bytes
+  /// have arrived, or the end or a hang-up has come. Returns false at the timeout.
+  bool wait_readable(int timeout_ms);
+  /// Reads what has already arrived, without waiting: 0 if nothing has (or at the end).
+  std::size_t read_available(std::span<std::uint8_t> out) { return wait_readable(0) ? read_some(out) : 0; }
   /// Waits until written bytes have left (tcdrain on a tty).
   void drain();
+  /// Drops what a tty has received but nobody has read yet (tcflush), e.g. answers to earlier requests.
+  void discard_input();
 
   [[nodiscard]] int fd() const { return fd_; }
   [[nodiscard]] bool is_tty() const { return tty_; }
@@ -64,8 +71,9 @@ ByteStream open_serial(const std::string& device, int baud);
 /// other path (a file or FIFO of recorded frames) is read as it is.
 ByteStream open_input(const std::string& path, int baud);
 
-/// Opens the output of `lgmd detect --serial`: a tty is configured like open_serial; a path
-/// under /dev/ must be an existing tty; any other path is a file of frames, created or truncated.
+/// Opens the output of `lgmd detect --serial`: a tty (any character device) is opened for writing
+/// and reading and configured like open_serial; a path under /dev/ must be an existing tty; any
+/// other path is a file of frames, created or truncated.
 ByteStream open_output(const std::string& path, int baud);
 
 }  // namespace lgmd::link
