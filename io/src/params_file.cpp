@@ -17,19 +17,6 @@ std::string describe(const Error& error) {
   return buf;
 }
 
-std::size_t param_id(std::string_view name, std::string_view where) {
-  const ParamInfo* info = find_param(name);
-  if (info == nullptr) {
-    std::string known;
-    for (const ParamInfo& p : param_table()) {
-      known += known.empty() ? "" : ", ";
-      known += p.name;
-    }
-    throw ParamsError(std::string(where) + "unknown parameter '" + std::string(name) + "' (known: " + known + ")");
-  }
-  return static_cast<std::size_t>(info - param_table().data());
-}
-
 void set_number(Params& params, std::size_t id, double value, std::string_view where) {
   if (Expected<bool> ok = set_param(params, id, value); !ok) {
     throw ParamsError(std::string(where) + describe(ok.error()));
@@ -72,6 +59,42 @@ void apply_table(Params& params, const toml::table& table, std::string_view sour
 
 }  // namespace
 
+std::size_t param_id(std::string_view name, std::string_view where) {
+  const ParamInfo* info = find_param(name);
+  if (info == nullptr) {
+    std::string known;
+    for (const ParamInfo& p : param_table()) {
+      known += known.empty() ? "" : ", ";
+      known += p.name;
+    }
+    throw ParamsError(std::string(where) + "unknown parameter '" + std::string(name) + "' (known: " + known + ")");
+  }
+  return static_cast<std::size_t>(info - param_table().data());
+}
+
+double parse_param_value(std::size_t id, std::string_view value, std::string_view where) {
+  const ParamInfo& info = param_table()[id];
+  for (std::size_t k = 0; k < info.choice_count; ++k) {
+    if (value == info.choices[k]) {
+      return static_cast<double>(k);
+    }
+  }
+  double number = 0.0;
+  const char* end = value.data() + value.size();
+  const auto [ptr, ec] = std::from_chars(value.data(), end, number);
+  if (value.empty() || ec != std::errc() || ptr != end) {
+    std::string expected = "a number";
+    if (info.kind == ParamKind::choice) {
+      expected = "one of ";
+      for (std::size_t k = 0; k < info.choice_count; ++k) {
+        expected += std::string(k == 0 ? "" : ", ") + info.choices[k];
+      }
+    }
+    throw ParamsError(std::string(where) + info.name + ": '" + std::string(value) + "' is not " + expected);
+  }
+  return number;
+}
+
 Params parse_params_toml(std::string_view text, std::string_view source, const Params& base) {
   Params params = base;
   try {
@@ -107,20 +130,13 @@ Params load_params_file(const std::string& path, const Params& base) {
 }
 
 void apply_param_text(Params& params, std::string_view name, std::string_view value) {
-  const std::string where = "--set " + std::string(name) + ": ";
   const std::size_t id = param_id(name, "--set: ");
   const ParamInfo& info = param_table()[id];
   if (info.kind == ParamKind::choice) {
     set_choice(params, id, value, "--set: ");
     return;
   }
-  double number = 0.0;
-  const char* end = value.data() + value.size();
-  const auto [ptr, ec] = std::from_chars(value.data(), end, number);
-  if (value.empty() || ec != std::errc() || ptr != end) {
-    throw ParamsError(where + "'" + std::string(value) + "' is not a number");
-  }
-  set_number(params, id, number, "--set: ");
+  set_number(params, id, parse_param_value(id, value, "--set "), "--set: ");
 }
 
 void apply_param_assignment(Params& params, std::string_view assignment) {

@@ -1,5 +1,5 @@
 # Tests of lgmd_io (added with io/).
-lgmd_add_test(io_format_tests SOURCES record_format_test.cpp params_file_test.cpp LIBS lgmd_io)
+lgmd_add_test(io_format_tests SOURCES record_format_test.cpp params_file_test.cpp run_detector_test.cpp LIBS lgmd_io)
 # Input readers; the tests write images and videos with OpenCV itself (cache variables of io/CMakeLists.txt).
 lgmd_add_test(io_tests
   SOURCES y4m_test.cpp image_sequence_test.cpp yuyv_test.cpp video_test.cpp resize_test.cpp open_source_test.cpp

@@ -1,11 +1,12 @@
 // TOML parameter files and --set assignments: every name, type and range error is reported.
+#include "lgmd/io/params_file.hpp"
+
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-
-#include "lgmd/io/params_file.hpp"
 
 namespace lgmd::io {
 namespace {
@@ -54,7 +55,22 @@ TEST(ParamsFile, ErrorsNameFileLineAndReason) {
   EXPECT_EQ(error_of([] { parse_params_toml("s_rule = \"both\"\n", "f.toml"); }),
             "f.toml:1: s_rule: must be literal or rectified");
   EXPECT_NE(error_of([] { parse_params_toml("T_s = = 3\n", "f.toml"); }).find("f.toml:1:"), std::string::npos);
-  EXPECT_EQ(error_of([] { load_params_file("/nonexistent/p.toml"); }), "/nonexistent/p.toml: cannot open parameter file");
+  EXPECT_EQ(error_of([] { load_params_file("/nonexistent/p.toml"); }),
+            "/nonexistent/p.toml: cannot open parameter file");
+}
+
+TEST(ParamsFile, IdsAndValueTextWithoutRangeChecks) {
+  EXPECT_EQ(param_id("T_s"), 4U);
+  EXPECT_EQ(error_of([] { param_id("T_x", "here: "); }).substr(0, 47),
+            "here: unknown parameter 'T_x' (known: W_I, C_w,");
+  EXPECT_EQ(parse_param_value(4, "40.5"), 40.5);
+  EXPECT_EQ(parse_param_value(4, "-1"), -1.0);  // out of range: for the detector to refuse
+  EXPECT_TRUE(std::isnan(parse_param_value(4, "nan")));
+  EXPECT_EQ(parse_param_value(9, "rectified"), 1.0);
+  EXPECT_EQ(parse_param_value(9, "0"), 0.0);
+  EXPECT_EQ(error_of([] { parse_param_value(4, "4 0"); }), "T_s: '4 0' is not a number");
+  EXPECT_EQ(error_of([] { parse_param_value(9, "straight", "x "); }),
+            "x s_rule: 'straight' is not one of literal, rectified");
 }
 
 TEST(ParamsFile, Assignments) {

@@ -25,6 +25,16 @@ Params parse_params_toml(std::string_view text, std::string_view source, const P
 /// Applies one "NAME=VALUE" (e.g. "T_s=30", "s_rule=rectified") to `params`.
 void apply_param_assignment(Params& params, std::string_view assignment);
 
+/// The id (index in param_table()) of parameter `name`. Throws ParamsError
+/// "WHEREunknown parameter 'X' (known: W_I, C_w, ...)".
+std::size_t param_id(std::string_view name, std::string_view where = "");
+
+/// Reads the text of a value of parameter `id` as the number set_param takes: a choice by its name
+/// ("rectified" -> 1) or its index, anything else as a number ("30", "nan"). The value is not checked
+/// against the parameter's range. Throws ParamsError "WHERET_s: 'abc' is not a number" (a choice:
+/// "is not one of literal, rectified").
+double parse_param_value(std::size_t id, std::string_view value, std::string_view where = "");
+
 /// Sets parameter `name` from its text value ("30", "5", "rectified").
 void apply_param_text(Params& params, std::string_view name, std::string_view value);
 

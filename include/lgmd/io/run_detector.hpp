@@ -12,11 +12,31 @@ namespace lgmd::io {
 /// the firmware runs (lgmd::IntegerDetector; its records print identically on host and target).
 enum class DetectorPath { float_reference, integer };
 
-/// Steps a fresh detector through every frame of `source`, calling `on_record` for each record
-/// as it is made. Throws InputError for bad input (the records before the bad frame have been
-/// delivered) or for parameters the detector refuses. Returns the number of frames.
+/// The running detector as live tuning sees it between two frames (either path).
+class LiveDetector {
+ public:
+  [[nodiscard]] virtual const Params& params() const = 0;
+  /// Hands `params` to the running detector (set_params: history is kept); the next frame uses
+  /// them. On refusal the detector keeps its parameters and the error says why.
+  virtual Expected<bool> set_params(const Params& params) = 0;
+  /// Frames processed so far (the index of the next frame).
+  [[nodiscard]] virtual std::uint32_t frames() const = 0;
+
+ protected:
+  ~LiveDetector() = default;
+};
+
+/// Called with the running detector before each frame is read (frame 0 included, and once more
+/// before the end of the input is found): the place to change its parameters while it runs, or to
+/// pace the frames. Must not keep the reference.
+using BeforeFrame = std::function<void(LiveDetector& detector)>;
+
+/// Steps a fresh detector through every frame of `source`, calling `before_frame` (if set) before
+/// each frame and `on_record` for each record as it is made. Throws InputError for bad input (the
+/// records before the bad frame have been delivered) or for parameters the detector refuses.
+/// Returns the number of frames.
 std::int64_t run_detector(FrameSource& source, const Params& params,
                           const std::function<void(const Record&)>& on_record,
-                          DetectorPath path = DetectorPath::float_reference);
+                          DetectorPath path = DetectorPath::float_reference, const BeforeFrame& before_frame = {});
 
 }  // namespace lgmd::io
