@@ -1,9 +1,11 @@
 // `lgmd detect`: runs the detector on a clip, an image sequence, raw camera frames or a camera.
+#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "commands.hpp"
@@ -30,6 +32,26 @@ struct DetectOptions {
   std::string output = "-";
   bool quiet = false;
   bool integer = false;
+  bool realtime = false;
+};
+
+// --realtime: frame f is read no earlier than f / fps after frame 0, as a camera delivers it.
+class Pacer {
+ public:
+  explicit Pacer(double fps) : period_(1.0 / fps) {}
+  void wait(std::uint32_t frame) {
+    const auto now = std::chrono::steady_clock::now();
+    if (frame == 0) {
+      start_ = now;
+      return;
+    }
+    std::this_thread::sleep_until(start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                               std::chrono::duration<double>(period_ * frame)));
+  }
+
+ private:
+  double period_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 // What the stderr summary reports.
@@ -89,6 +111,7 @@ void run(const DetectOptions& o) {
   io::RecordWriter writer(out.file, format);
   LinkOutputs link(o.link, params);
   Progress progress(!o.quiet, source->info().frames);
+  Pacer pacer(source->info().fps > 0 ? source->info().fps : 30.0);
   Tally tally;
   const Stopwatch clock;
   std::optional<std::string> input_error;
@@ -101,7 +124,13 @@ void run(const DetectOptions& o) {
           tally.add(r);
           progress.update(tally.frames);
         },
-        o.integer ? io::DetectorPath::integer : io::DetectorPath::float_reference);
+        o.integer ? io::DetectorPath::integer : io::DetectorPath::float_reference,
+        [&](io::LiveDetector& detector) {
+          if (o.realtime) {
+            pacer.wait(detector.frames());
+          }
+          link.poll_requests(detector);
+        });
   } catch (const io::InputError& e) {
     input_error = e.what();  // the records so far are kept, then the error is reported
   }
@@ -110,6 +139,9 @@ void run(const DetectOptions& o) {
   progress.finish();
   if (!o.quiet && (tally.frames > 0 || !input_error)) {
     print_summary(tally, clock.seconds());
+  }
+  if (!o.quiet) {
+    link.print_summary();
   }
   if (input_error) {
     throw ExitStatus(1, *input_error);
@@ -134,6 +166,9 @@ void add_detect_command(CLI::App& app) {
   cmd->add_option("-o,--output", options->output, "Write records to FILE instead of stdout")->type_name("FILE");
   cmd->add_flag("--integer", options->integer,
                 "Run the fixed-point path the firmware runs (records equal the Cortex-M4's byte for byte)");
+  cmd->add_flag("--realtime", options->realtime,
+                "Process the frames at the input's frame rate (30 fps if unknown), as a camera delivers them: "
+                "a clip then runs long enough to tune it live with `lgmd param`");
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary on stderr");
   cmd->footer(
       "Records: frame,K,kappa,ffi,spike,collision,ffi_alarm,command (spec/model.md).\n"
@@ -143,7 +178,8 @@ void add_detect_command(CLI::App& app) {
       "  ffmpeg -i clip.mp4 -vf scale=99:72:flags=area,format=gray -f yuv4mpegpipe -strict -1 - | lgmd detect -\n"
       "  lgmd detect ov7670.raw --yuyv --size 99x72\n"
       "  lgmd detect /dev/video0 --resize 99x72\n"
-      "  lgmd detect clip.y4m --serial /dev/ttyUSB0 --baud 115200 --mavlink udp:127.0.0.1:14550\n");
+      "  lgmd detect clip.y4m --serial /dev/ttyUSB0 --baud 115200 --mavlink udp:127.0.0.1:14550\n"
+      "  lgmd detect clip.y4m --realtime --serial /dev/ttyUSB0   # and: lgmd param --serial ... set T_s 40\n");
   cmd->callback([options] { run(*options); });
 }
 

@@ -6,7 +6,8 @@ void add_link_options(CLI::App& command, LinkOptions& options) {
   command
       .add_option("--serial", options.serial,
                   "Also send each record as a detector link frame (docs/link-protocol.md) to a serial port "
-                  "(raw 8N1) or to a file")
+                  "(raw 8N1) or to a file; on a serial port, answer the parameter requests of `lgmd param` "
+                  "between frames")
       ->type_name("DEVICE");
   command.add_option("--baud", options.baud, "Baud rate of --serial")->capture_default_str();
   command
@@ -24,6 +25,9 @@ void add_link_options(CLI::App& command, LinkOptions& options) {
 LinkOutputs::LinkOutputs(const LinkOptions& options, const Params& params) {
   if (!options.serial.empty()) {
     serial_.emplace(options.serial, options.baud, param_hash(params));
+    if (serial_->duplex()) {
+      tuning_.emplace(*serial_);
+    }
   }
   if (!options.mavlink.empty()) {
     link::mavlink::TelemetryOptions telemetry;
@@ -42,9 +46,21 @@ void LinkOutputs::write(const Record& record) {
   }
 }
 
+void LinkOutputs::poll_requests(io::LiveDetector& detector) {
+  if (tuning_) {
+    tuning_->poll(detector);
+  }
+}
+
 void LinkOutputs::finish() {
   if (serial_) {
     serial_->finish();
+  }
+}
+
+void LinkOutputs::print_summary() const {
+  if (tuning_) {
+    tuning_->print_summary();
   }
 }
 

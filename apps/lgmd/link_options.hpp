@@ -7,7 +7,9 @@
 
 #include "lgmd/core/params.hpp"
 #include "lgmd/core/record.hpp"
+#include "lgmd/io/run_detector.hpp"
 #include "lgmd/link/sinks.hpp"
+#include "live_tuning.hpp"
 
 namespace lgmd::cli {
 
@@ -23,15 +25,24 @@ struct LinkOptions {
 void add_link_options(CLI::App& command, LinkOptions& options);
 
 /// The sinks the options ask for; opening them throws link::LinkError with a one-line message.
+/// A --serial tty is duplex: the parameter requests arriving on it are answered (LiveTuning).
 class LinkOutputs {
  public:
   LinkOutputs(const LinkOptions& options, const Params& params);
+  LinkOutputs(const LinkOutputs&) = delete;
+  LinkOutputs& operator=(const LinkOutputs&) = delete;
   void write(const Record& record);
+  /// Between frames: answers the parameter requests that have arrived on a --serial tty and
+  /// applies accepted changes to `detector` (an io::BeforeFrame). Never waits.
+  void poll_requests(io::LiveDetector& detector);
   /// Sends the serial link's final status and waits until it has left the port.
   void finish();
+  /// The requests answered and the errors on the --serial input, if anything arrived (stderr).
+  void print_summary() const;
 
  private:
   std::optional<link::SerialSink> serial_;
+  std::optional<LiveTuning> tuning_;  // answers on *serial_ when it is a tty
   std::optional<link::MavlinkUdpSink> mavlink_;
 };
 
