@@ -6,6 +6,8 @@ add_executable(lgmd
   detect_command.cpp
   listen_command.cpp
   link_options.cpp
+  live_tuning.cpp
+  param_command.cpp
   params_command.cpp
   stimulus_command.cpp
   experiment_command.cpp

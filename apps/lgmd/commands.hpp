@@ -14,6 +14,7 @@ void add_evaluate_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_layers_command(CLI::App& app);
 void add_listen_command(CLI::App& app);
+void add_param_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_fly_command(CLI::App& app);
 void add_trials_command(CLI::App& app);

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   lgmd::cli::add_plot_command(app);
   lgmd::cli::add_layers_command(app);
   lgmd::cli::add_listen_command(app);
+  lgmd::cli::add_param_command(app);
   lgmd::cli::add_tune_command(app);
   lgmd::cli::add_fly_command(app);
   lgmd::cli::add_trials_command(app);
