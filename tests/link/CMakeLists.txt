@@ -8,8 +8,9 @@ if(LGMD_HOST_TOOLS)
 endif()
 
 if(LGMD_HOST_TOOLS AND TARGET lgmd_io)
-  # Runs the real lgmd binary (detect --serial into listen --serial over pseudo-terminals).
-  lgmd_add_test(link_cli_tests SOURCES cli_test.cpp LIBS lgmd_link_host util)
+  # Runs the real lgmd binary (detect --serial into listen --serial, and live tuning with lgmd param, over
+  # pseudo-terminals).
+  lgmd_add_test(link_cli_tests SOURCES cli_test.cpp live_tuning_test.cpp LIBS lgmd_link_host util)
   add_dependencies(link_cli_tests lgmd)
 endif()
 

@@ -22,41 +22,20 @@
 
 #include "lgmd/link/mavlink.hpp"
 #include "lgmd/link/udp.hpp"
-
-extern char** environ;
+#include "link_cli_support.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
-const std::string kLgmd = std::string(LGMD_BINARY_DIR) + "/bin/lgmd";
+using lgmd::test::make_clip;
+using lgmd::test::PtyPair;
+using lgmd::test::run;
+using lgmd::test::slurp;
+using lgmd::test::spawn;
+using lgmd::test::spawn_program;
+using lgmd::test::wait_for;
+
 const std::string kDir = std::string(LGMD_BINARY_DIR) + "/link_cli_test";
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A dark square looming on a light background (size growing 12 % a frame after frame 40):
-// spikes and a collision near the end.
-std::string make_clip(const std::string& dir) {
-  const std::string path = dir + "/loom.y4m";
-  std::ofstream out(path, std::ios::binary);
-  const int w = 99;
-  const int h = 72;
-  out << "YUV4MPEG2 W" << w << " H" << h << " F30:1 Ip A1:1 Cmono\n";
-  for (int f = 0; f < 90; ++f) {
-    out << "FRAME\n";
-    const int half = static_cast<int>(3.0 * std::pow(1.12, std::max(0, f - 40)));
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        const bool inside = std::abs(x - w / 2) <= half && std::abs(y - h / 2) <= half;
-        out.put(static_cast<char>(inside ? 20 : 200));
-      }
-    }
-  }
-  return path;
-}
 
 // Whether any CSV record has column `column` (0 = frame) equal to 1.
 bool any_flag(const std::string& csv, int column) {
@@ -75,86 +54,20 @@ bool any_flag(const std::string& csv, int column) {
   return false;
 }
 
-// Runs `program` with `args`; stdin, stdout and stderr from/to the given files ("" = inherit).
-pid_t spawn_program(const std::string& program, const std::vector<std::string>& args, const std::string& in,
-                    const std::string& out, const std::string& err) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (!in.empty()) {
-    posix_spawn_file_actions_addopen(&actions, 0, in.c_str(), O_RDONLY, 0);
-  }
-  if (!out.empty()) {
-    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  }
-  if (!err.empty()) {
-    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  }
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(program.c_str()));
-  for (const std::string& a : args) {
-    argv.push_back(const_cast<char*>(a.c_str()));
-  }
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  EXPECT_EQ(posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-pid_t spawn(const std::vector<std::string>& args, const std::string& in, const std::string& out,
-            const std::string& err) {
-  return spawn_program(kLgmd, args, in, out, err);
-}
-
-int wait_for(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-int run(const std::vector<std::string>& args, const std::string& in, const std::string& out, const std::string& err) {
-  return wait_for(spawn(args, in, out, err));
-}
-
 class LinkCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    // One folder per test: ctest runs the tests of this file in parallel processes.
-    dir_ = dir_ + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    std::string cmd = "mkdir -p '" + dir_ + "'";
-    ASSERT_EQ(std::system(cmd.c_str()), 0);
     clip_ = make_clip(dir_);
     ASSERT_EQ(run({"detect", clip_, "-q"}, "", dir_ + "/ref.csv", ""), 0);
     ASSERT_EQ(run({"detect", clip_, "-q", "--format", "jsonl"}, "", dir_ + "/ref.jsonl", ""), 0);
     reference_ = slurp(dir_ + "/ref.csv");
     ASSERT_TRUE(any_flag(reference_, 5)) << "the clip should make the detector see a collision";
   }
-  std::string dir_;
+  // One folder per test (it used to be "/" + the test's name): ctest runs the tests in parallel processes.
+  lgmd::test::TempDir tmp_;
+  std::string dir_ = tmp_.str();
   std::string clip_;
   std::string reference_;
-};
-
-struct PtyPair {
-  int master = -1;
-  int slave = -1;
-  std::string name;
-  PtyPair() {
-    char path[256] = {};
-    termios raw{};
-    ::cfmakeraw(&raw);
-    if (::openpty(&master, &slave, path, &raw, nullptr) == 0) {
-      name = path;
-      // Children must not inherit the masters: a child holding one would keep the line up.
-      ::fcntl(master, F_SETFD, FD_CLOEXEC);
-      ::fcntl(slave, F_SETFD, FD_CLOEXEC);
-    }
-  }
-  ~PtyPair() {
-    if (master >= 0) {
-      ::close(master);
-    }
-    ::close(slave);
-  }
 };
 
 TEST_F(LinkCli, DetectIntoListenThroughPseudoTerminalsReproducesDetect) {
