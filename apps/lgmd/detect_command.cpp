@@ -179,7 +179,8 @@ void add_detect_command(CLI::App& app) {
       "  lgmd detect ov7670.raw --yuyv --size 99x72\n"
       "  lgmd detect /dev/video0 --resize 99x72\n"
       "  lgmd detect clip.y4m --serial /dev/ttyUSB0 --baud 115200 --mavlink udp:127.0.0.1:14550\n"
-      "  lgmd detect clip.y4m --realtime --serial /dev/ttyUSB0   # and: lgmd param --serial ... set T_s 40\n");
+      "  lgmd detect clip.y4m --realtime --serial /dev/ttyUSB0   # tune it from the far end: lgmd param ... set T_s "
+      "40\n");
   cmd->callback([options] { run(*options); });
 }
 

@@ -39,14 +39,19 @@ std::string value_text(std::size_t id, double value) {
   return {buf, result.ptr};
 }
 
-// Why the detector refused `value`: what set_param says here (the ack carries no reason).
+// Why the detector refused `value`: what set_param says here (the ack carries no reason), and the
+// parameter's valid range.
 std::string refusal_reason(std::size_t id, double value) {
+  const ParamInfo& info = param_table()[id];
   Params scratch;
   const Expected<bool> ok = set_param(scratch, id, value);
-  if (ok) {
-    return "the detector cannot run it";  // e.g. W_I above the integer path's limit
+  // Accepted here: the running detector cannot use it (the integer path's W_I limit).
+  std::string reason = ok ? "the detector cannot run it" : ok.error().problem;
+  if (info.kind != ParamKind::choice) {
+    reason += "; valid: " + std::string(info.min_exclusive ? "(" : "[") + value_text(id, info.min) + ", " +
+              value_text(id, info.max) + "]" + (info.kind == ParamKind::integer ? ", integers" : "");
   }
-  return ok.error().problem;
+  return reason;
 }
 
 // Waits up to `timeout` seconds for the ack of parameter `id`, skipping every other frame.

@@ -346,11 +346,11 @@ TEST(LgmdParam, RefusedValuesAreOneLineErrorsWithTheValueStillInUse) {
   ParamRun r = lgmd_param(dir, line, params, {"set", "T_s", "nan"});
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err, "lgmd: error: T_s: refused nan, still 35 (must be a finite number)\n");
+  EXPECT_EQ(r.err, "lgmd: error: T_s: refused nan, still 35 (must be a finite number; valid: [0, 100])\n");
   EXPECT_EQ(r.wire.requests.size(), 1U);  // sent: the detector decides
   r = lgmd_param(dir, line, params, {"set", "n_sp", "0"});
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err.rfind("lgmd: error: n_sp: refused 0, still 5 (", 0), 0U) << r.err;
+  EXPECT_EQ(r.err, "lgmd: error: n_sp: refused 0, still 5 (is below its minimum; valid: [1, 1e+06], integers)\n");
   EXPECT_EQ(params, Params{});
 }
 
