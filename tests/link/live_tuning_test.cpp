@@ -297,26 +297,31 @@ struct ParamRun {
   double seconds = 0;
 };
 
-ParamRun lgmd_param(const TempDir& dir, PtyPair& line, Params& params, std::vector<std::string> args,
-                    bool answer = true) {
-  args.insert(args.begin(), {"param", "--serial", line.name});
-  ParamRun r;
-  const Clock::time_point start = Clock::now();
-  const pid_t child = spawn(args, "", dir.file("out"), dir.file("err"));
-  r.status = fake_detector(line, child, params, r.wire, answer);
-  r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  r.out = slurp(dir.file("out"));
-  r.err = slurp(dir.file("err"));
-  return r;
-}
+// (e) lgmd param against a fake detector on the far end of a pty.
+class LgmdParam : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_FALSE(line_.name.empty()); }
 
-// (e) lgmd param: get, set, a refused set, unknown names and values, no answer, a missing device.
-TEST(LgmdParam, GetsAndSetsThroughAFakeDetector) {
-  const TempDir dir;
-  PtyPair line;
-  ASSERT_FALSE(line.name.empty());
-  Params params;
-  ParamRun r = lgmd_param(dir, line, params, {"get", "T_s"});
+  // Runs `lgmd param --serial LINE args...` while the fake detector answers (or, `answer` false, not).
+  ParamRun param(std::vector<std::string> args, bool answer = true) {
+    args.insert(args.begin(), {"param", "--serial", line_.name});
+    ParamRun r;
+    const Clock::time_point start = Clock::now();
+    const pid_t child = spawn(args, "", dir_.file("out"), dir_.file("err"));
+    r.status = fake_detector(line_, child, params_, r.wire, answer);
+    r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    r.out = slurp(dir_.file("out"));
+    r.err = slurp(dir_.file("err"));
+    return r;
+  }
+
+  const TempDir dir_;
+  PtyPair line_;
+  Params params_;  // the fake detector's
+};
+
+TEST_F(LgmdParam, GetsAndSetsThroughAFakeDetector) {
+  ParamRun r = param({"get", "T_s"});
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "T_s = 35\n");
   ASSERT_EQ(r.wire.requests.size(), 1U);
@@ -324,77 +329,65 @@ TEST(LgmdParam, GetsAndSetsThroughAFakeDetector) {
   EXPECT_TRUE(link::parse(r.wire.requests[0], get));
   EXPECT_EQ(get.id, kTs);
 
-  r = lgmd_param(dir, line, params, {"--baud", "115200", "set", "T_s", "40.5"});
+  r = param({"--baud", "115200", "set", "T_s", "40.5"});
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "T_s = 40.5 (accepted)\n");
-  EXPECT_EQ(params.T_s, 40.5);
+  EXPECT_EQ(params_.T_s, 40.5);
 
-  r = lgmd_param(dir, line, params, {"set", "s_rule", "rectified"});
+  r = param({"set", "s_rule", "rectified"});
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "s_rule = rectified (accepted)\n");
-  EXPECT_EQ(params.s_rule, SRule::rectified);
+  EXPECT_EQ(params_.s_rule, SRule::rectified);
 
-  r = lgmd_param(dir, line, params, {"get", "T_s"});
+  r = param({"get", "T_s"});
   EXPECT_EQ(r.out, "T_s = 40.5\n");
 }
 
-TEST(LgmdParam, RefusedValuesAreOneLineErrorsWithTheValueStillInUse) {
-  const TempDir dir;
-  PtyPair line;
-  ASSERT_FALSE(line.name.empty());
-  Params params;
-  ParamRun r = lgmd_param(dir, line, params, {"set", "T_s", "nan"});
+TEST_F(LgmdParam, RefusedValuesAreOneLineErrorsWithTheValueStillInUse) {
+  ParamRun r = param({"set", "T_s", "nan"});
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, "lgmd: error: T_s: refused nan, still 35 (must be a finite number; valid: [0, 100])\n");
   EXPECT_EQ(r.wire.requests.size(), 1U);  // sent: the detector decides
-  r = lgmd_param(dir, line, params, {"set", "n_sp", "0"});
+  r = param({"set", "n_sp", "0"});
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, "lgmd: error: n_sp: refused 0, still 5 (is below its minimum; valid: [1, 1e+06], integers)\n");
-  EXPECT_EQ(params, Params{});
+  EXPECT_EQ(params_, Params{});
 }
 
-TEST(LgmdParam, UnknownNamesAndNonNumbersFailBeforeAnythingIsSent) {
-  const TempDir dir;
-  PtyPair line;
-  ASSERT_FALSE(line.name.empty());
-  Params params;
-  ParamRun r = lgmd_param(dir, line, params, {"get", "T_x"});
+TEST_F(LgmdParam, UnknownNamesAndNonNumbersFailBeforeAnythingIsSent) {
+  ParamRun r = param({"get", "T_x"});
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err.rfind("lgmd: error: unknown parameter 'T_x' (known: W_I, C_w, ", 0), 0U) << r.err;
   EXPECT_EQ(r.wire.decoder.stats().frames, 0U);
-  r = lgmd_param(dir, line, params, {"set", "T_s", "abc"});
+  r = param({"set", "T_s", "abc"});
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "lgmd: error: T_s: 'abc' is not a number\n");
-  r = lgmd_param(dir, line, params, {"set", "T_s"});
+  r = param({"set", "T_s"});
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("param set: expected NAME VALUE"), std::string::npos) << r.err;
   EXPECT_EQ(r.wire.decoder.stats().frames + r.wire.decoder.stats().garbage_bytes, 0U);
 }
 
-TEST(LgmdParam, NoAnswerTimesOutAndAMissingDeviceIsNamed) {
-  const TempDir dir;
-  PtyPair line;
-  ASSERT_FALSE(line.name.empty());
-  Params params;
-  ParamRun r = lgmd_param(dir, line, params, {"--timeout", "0.5", "get", "T_s"}, false);
+TEST_F(LgmdParam, NoAnswerTimesOutAndAMissingDeviceIsNamed) {
+  ParamRun r = param({"--timeout", "0.5", "get", "T_s"}, false);
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err, "lgmd: error: " + line.name +
+  EXPECT_EQ(r.err, "lgmd: error: " + line_.name +
                        ": no answer to get T_s within 0.5 s (is `lgmd detect --serial` running on the other end, "
                        "at the same baud rate?)\n");
   EXPECT_EQ(r.wire.requests.size(), 1U);
   EXPECT_GE(r.seconds, 0.45);
   EXPECT_LT(r.seconds, 3.0);
-  const int missing = run({"param", "--serial", "/dev/ttyLGMD-missing", "get", "T_s"}, "", "", dir.file("e"));
+  const int missing = run({"param", "--serial", "/dev/ttyLGMD-missing", "get", "T_s"}, "", "", dir_.file("e"));
   EXPECT_EQ(missing, 1);
-  EXPECT_EQ(slurp(dir.file("e")), "lgmd: error: /dev/ttyLGMD-missing: no such device or file\n");
-  EXPECT_EQ(run({"param", "--serial", dir.file("e"), "get", "T_s"}, "", "", dir.file("e2")), 1);
-  EXPECT_EQ(slurp(dir.file("e2")), "lgmd: error: " + dir.file("e") + ": not a serial port (a tty was expected)\n");
+  EXPECT_EQ(slurp(dir_.file("e")), "lgmd: error: /dev/ttyLGMD-missing: no such device or file\n");
+  EXPECT_EQ(run({"param", "--serial", dir_.file("e"), "get", "T_s"}, "", "", dir_.file("e2")), 1);
+  EXPECT_EQ(slurp(dir_.file("e2")), "lgmd: error: " + dir_.file("e") + ": not a serial port (a tty was expected)\n");
 }
 
 // The whole product: lgmd param on one end of a null-modem line (two pseudo-terminals the test
 // joins), lgmd detect --realtime on the other. A get, then a set of T_s = 100 that stops the spikes.
-TEST(LgmdParam, TunesARunningDetectThroughANullModemLine) {
+TEST(LiveTuning, LgmdParamTunesARunningDetectThroughANullModemLine) {
   const TempDir dir;
   const std::string clip = make_clip(dir.str(), 40);
   const std::vector<Record> ref = reference(dir, clip);
