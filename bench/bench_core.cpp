@@ -56,6 +56,12 @@ double fastest(const std::vector<double>& v) {
   return *std::min_element(v.begin(), v.end());
 }
 
+// Microseconds of CPU time per frame, 8 repetitions, mean, median, spread and the fastest.
+void timed_per_frame(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime()->Repetitions(8)->ReportAggregatesOnly(true);
+  b->ComputeStatistics("min", fastest);
+}
+
 template <typename Detector, auto kFrames = &noise_frames>
 void step_frames(benchmark::State& state) {
   const lgmd::Size size{static_cast<int>(state.range(0)), static_cast<int>(state.range(1))};
@@ -90,39 +96,21 @@ BENCHMARK(BM_DetectorStep)
     ->Args({640, 480})
     ->Args({1280, 720})
     ->Args({1920, 1080})
-    ->Unit(benchmark::kMicrosecond)
-    ->MeasureProcessCPUTime()
-    ->Repetitions(8)
-    ->ReportAggregatesOnly(true)
-    ->ComputeStatistics("min", fastest);
+    ->Apply(timed_per_frame);
 
 // The same detector on the looming scene.
 void BM_DetectorStepLooming(benchmark::State& state) {
   step_frames<lgmd::Detector, &looming_frames>(state);
 }
 
-BENCHMARK(BM_DetectorStepLooming)
-    ->Args({99, 72})
-    ->Args({640, 480})
-    ->Unit(benchmark::kMicrosecond)
-    ->MeasureProcessCPUTime()
-    ->Repetitions(8)
-    ->ReportAggregatesOnly(true)
-    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_DetectorStepLooming)->Args({99, 72})->Args({640, 480})->Apply(timed_per_frame);
 
 // The plain reference (ReferenceDetector), for the speed-up of the fast path.
 void BM_ReferenceStep(benchmark::State& state) {
   step_frames<lgmd::ReferenceDetector>(state);
 }
 
-BENCHMARK(BM_ReferenceStep)
-    ->Args({99, 72})
-    ->Args({640, 480})
-    ->Unit(benchmark::kMicrosecond)
-    ->MeasureProcessCPUTime()
-    ->Repetitions(8)
-    ->ReportAggregatesOnly(true)
-    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_ReferenceStep)->Args({99, 72})->Args({640, 480})->Apply(timed_per_frame);
 
 }  // namespace
 
