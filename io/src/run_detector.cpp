@@ -1,5 +1,7 @@
 #include "lgmd/io/run_detector.hpp"
 
+#include <sys/mman.h>
+
 #include <memory>
 #include <span>
 #include <string>
@@ -29,15 +31,39 @@ class Live final : public LiveDetector {
   DetectorT& detector_;
 };
 
+// The detector's workspace: fresh anonymous memory (zero, and not faulted in until touched) in 2 MiB pages where
+// the kernel has them (transparent huge pages on request): frame-sized planes then cost a few TLB entries and
+// page faults instead of hundreds.
+template <typename Word>
+class Workspace {
+ public:
+  explicit Workspace(std::size_t words) : words_(words) {
+    constexpr std::size_t kHuge = std::size_t{2} << 20;
+    bytes_ = (words * sizeof(Word) + kHuge - 1) / kHuge * kHuge;
+    void* at = ::mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (at == MAP_FAILED)
+      throw InputError("cannot allocate the detector's workspace (" + std::to_string(bytes_) + " bytes)");
+    (void)::madvise(at, bytes_, MADV_HUGEPAGE);
+    data_ = static_cast<Word*>(at);
+  }
+  ~Workspace() { ::munmap(data_, bytes_); }
+  Workspace(const Workspace&) = delete;
+  Workspace& operator=(const Workspace&) = delete;
+  [[nodiscard]] std::span<Word> span() const { return {data_, words_}; }
+
+ private:
+  Word* data_ = nullptr;
+  std::size_t words_ = 0;
+  std::size_t bytes_ = 0;
+};
+
 // The loop for either detector: they share create/step, differing only in their workspace's type.
 template <typename DetectorT, typename Word, std::size_t (*kWords)(Size)>
 std::int64_t run(FrameSource& source, const Params& params, const std::function<void(const Record&)>& on_record,
                  const BeforeFrame& before_frame) {
   const SourceInfo& info = source.info();
-  // Not zeroed: the detector clears what it needs, and pages it never touches are never faulted in.
-  const std::size_t words = kWords(info.size);
-  const std::unique_ptr<Word[]> storage = std::make_unique_for_overwrite<Word[]>(words);
-  Expected<DetectorT> made = DetectorT::create(info.size, params, std::span<Word>(storage.get(), words));
+  const Workspace<Word> workspace(kWords(info.size));
+  Expected<DetectorT> made = DetectorT::create(info.size, params, workspace.span());
   if (!made) {
     fail(info.name + ": ", made.error());
   }
