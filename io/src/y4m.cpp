@@ -127,41 +127,48 @@ class Y4mSource final : public FrameSource {
   [[nodiscard]] std::int64_t next_frame() const override { return next_; }
 
   bool read(GrayImage& out) override {
-    if (!read_frame_line()) return false;
-    const std::size_t total = header_.frame_bytes();
-    const std::size_t luma =
-        static_cast<std::size_t>(header_.size.width) * static_cast<std::size_t>(header_.size.height);
-    std::size_t got = file_.read_into(out.pixels, 0, luma);
-    if (got == luma) got += file_.skip(total - luma);
-    if (got < total) {
-      throw frame_error(info_.name, next_,
-                        "truncated frame (" + std::to_string(got) + " of " + std::to_string(total) + " bytes)");
+    const bool more = next_frame([&](std::size_t luma) { return file_.read_into(out.pixels, 0, luma); });
+    if (more) {
+      out.size = header_.size;
+      out.pixels.resize(luma_bytes());  // never grows here: read_into already made room
     }
-    out.size = header_.size;
-    out.pixels.resize(luma);  // never grows here: read_into already made room
-    ++next_;
-    return true;
+    return more;
   }
 
   bool read_view(FrameView& out) override {
     if (!file_.mapped()) return FrameSource::read_view(out);
+    const std::uint8_t* pixels = nullptr;
+    const bool more = next_frame([&](std::size_t luma) {
+      std::size_t got = 0;
+      pixels = file_.view(luma, got);
+      return got;
+    });
+    if (more) out = FrameView::gray(pixels, header_.size);
+    return more;
+  }
+
+ private:
+  [[nodiscard]] std::size_t luma_bytes() const {
+    return static_cast<std::size_t>(header_.size.width) * static_cast<std::size_t>(header_.size.height);
+  }
+
+  // One frame: its FRAME line, then `take_luma(bytes)` consumes the luma plane and returns how many bytes there
+  // were, then the chroma planes are skipped. False at a clean end; throws on a truncated frame.
+  template <typename TakeLuma>
+  bool next_frame(TakeLuma&& take_luma) {
     if (!read_frame_line()) return false;
     const std::size_t total = header_.frame_bytes();
-    const std::size_t luma =
-        static_cast<std::size_t>(header_.size.width) * static_cast<std::size_t>(header_.size.height);
-    std::size_t got = 0;
-    const std::uint8_t* pixels = file_.view(luma, got);
+    const std::size_t luma = luma_bytes();
+    std::size_t got = take_luma(luma);
     if (got == luma) got += file_.skip(total - luma);
     if (got < total) {
       throw frame_error(info_.name, next_,
                         "truncated frame (" + std::to_string(got) + " of " + std::to_string(total) + " bytes)");
     }
-    out = FrameView::gray(pixels, header_.size);
     ++next_;
     return true;
   }
 
- private:
   std::string read_stream_header() {
     std::string line;
     bool not_y4m = false;
