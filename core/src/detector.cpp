@@ -136,7 +136,8 @@ Expected<Record> Detector::step(const FrameView& frame) {
                              params_.s_rule};
   const detail::FastSums sums = detail::fast_pass1(layout, in);
   const float omega = detail::omega_of(sums.max_abs_ce, params_);
-  const double k = detail::fast_pass2(layout, product_, ranges, 1.0f / omega, static_cast<float>(params_.T_de));
+  const double k =
+      detail::fast_pass2(layout, product_, ranges, sums.ranges, 1.0f / omega, static_cast<float>(params_.T_de));
   // L_f becomes L_{f-1} and P_f becomes P_{f-1}; the old planes receive the next frame's.
   std::swap(luma_[0], luma_[1]);
   std::swap(p_planes_[0], p_planes_[1]);

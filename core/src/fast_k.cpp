@@ -15,21 +15,20 @@
 namespace lgmd::detail {
 
 LGMD_DISPATCH double fast_k_reassociated(const FastLayout& layout, const float* product, const ProductRange* ranges,
-                                         float inv_omega, float t_de) {
+                                         int count, float inv_omega, float t_de) {
   double k = 0.0;
-  for (int r = 0; r < layout.ranges(); ++r) {
+  for (int r = 0; r < count; ++r) {
     const ProductRange& range = ranges[r];
     // x -> x * inv_omega is monotone: no cell of the range reaches T_de > 0 unless its largest product does
     // (max_bits <= 0: no positive product at all).
-    if (range.begin >= range.end || range.max_bits <= 0 ||
-        !(std::bit_cast<float>(range.max_bits) * inv_omega >= t_de)) {
+    if (range.max_bits <= 0 || !(std::bit_cast<float>(range.max_bits) * inv_omega >= t_de)) {
       continue;
     }
     // The cells between rows hold products of 0, which never reach T_de > 0.
     const float* p = product + layout.row(range.begin);
-    const std::ptrdiff_t count = (range.end - range.begin) * layout.stride - FastLayout::kLead;
+    const std::ptrdiff_t cells = (range.end - range.begin) * layout.stride - FastLayout::kLead;
     double sum = 0.0;
-    for (std::ptrdiff_t i = 0; i < count; ++i) {
+    for (std::ptrdiff_t i = 0; i < cells; ++i) {
       const float g = p[i] * inv_omega;
       sum += static_cast<double>(g >= t_de ? g : 0.0f);  // t_de > 0: a kept G is positive, |G| = G
     }

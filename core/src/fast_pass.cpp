@@ -205,9 +205,7 @@ class Pass1 {
         slide(rows);
       }
     }
-    for (; range < layout_.ranges(); ++range) {
-      in_.ranges[range] = ProductRange{};
-    }
+    sums_.ranges = range;
     sums_.max_abs_ce = std::bit_cast<float>(max_abs_ce_);
     return sums_;
   }
@@ -351,13 +349,13 @@ LGMD_DISPATCH FastSums fast_pass1(const FastLayout& layout, const FastFrame& in)
 namespace {
 
 // Sum of |G| over G >= t_de in cell order, exactly as the reference adds them.
-double k_in_order(const FastLayout& layout, const float* product, const ProductRange* ranges, float inv_omega,
-                  float t_de) {
+double k_in_order(const FastLayout& layout, const float* product, const ProductRange* ranges, int count,
+                  float inv_omega, float t_de) {
   double k = 0.0;
-  for (int r = 0; r < layout.ranges(); ++r) {
+  for (int r = 0; r < count; ++r) {
     const ProductRange& range = ranges[r];
     // x -> x * inv_omega is monotone: no cell of a range whose largest product fails this test reaches T_de.
-    if (range.begin >= range.end || !(std::bit_cast<float>(range.max_bits) * inv_omega >= t_de)) {
+    if (!(std::bit_cast<float>(range.max_bits) * inv_omega >= t_de)) {
       continue;
     }
     for (int y = range.begin; y < range.end; ++y) {
@@ -380,16 +378,16 @@ double k_in_order(const FastLayout& layout, const float* product, const ProductR
 // q = 2^(e-23); while all sums stay below 2^53 q, every partial sum is exact in double, in any order, so the
 // in-order sum is the exact sum and any other order gives the same bits (fast_k.cpp). Otherwise (T_de = 0 or a
 // huge K) the terms are added in order.
-double fast_pass2(const FastLayout& layout, const float* product, const ProductRange* ranges, float inv_omega,
-                  float t_de) {
+double fast_pass2(const FastLayout& layout, const float* product, const ProductRange* ranges, int count,
+                  float inv_omega, float t_de) {
   if (t_de > 0.0f) {
     const double exact_below = std::ldexp(1.0, 52 + std::ilogb(t_de) - 23);  // 2^52 q: margin for rounding
-    const double k = fast_k_reassociated(layout, product, ranges, inv_omega, t_de);
+    const double k = fast_k_reassociated(layout, product, ranges, count, inv_omega, t_de);
     if (k < exact_below) {
       return k;
     }
   }
-  return k_in_order(layout, product, ranges, inv_omega, t_de);
+  return k_in_order(layout, product, ranges, count, inv_omega, t_de);
 }
 
 void copy_luma(const FastLayout& layout, const FrameView& frame, std::uint8_t* plane) {

@@ -54,7 +54,7 @@ struct FastFrame {
   const std::int16_t* p_prev;  ///< P_{f-1} (the E plane of the step before)
   std::int16_t* e;             ///< receives E_f = P_f = L_f - L_{f-1}
   float* product;              ///< receives S_f * Ce_f, a padded plane
-  ProductRange* ranges;        ///< receives layout.ranges() entries (the unused ones get begin == end)
+  ProductRange* ranges;        ///< receives up to layout.ranges() entries (FastSums::ranges of them)
   void* scratch;               ///< layout.scratch_bytes() bytes, 64-byte aligned
   float w_i;                   ///< W_I
   SRule rule;
@@ -64,19 +64,21 @@ struct FastFrame {
 struct FastSums {
   float max_abs_ce = 0.0f;  ///< max |Ce_f|, for omega_f
   std::uint64_t abs_e = 0;  ///< sum |E_f| = sum |P_f| (exact: P is integral), next frame's FFI numerator
+  int ranges = 0;           ///< entries written to FastFrame::ranges, in row order
 };
 
 /// Pass 1: E_f (= P_f), I_f from P_{f-1}, S_f, Ce_f band by band; stores E_f and S_f * Ce_f and copies L_f.
 FastSums fast_pass1(const FastLayout& layout, const FastFrame& in);
 
-/// Pass 2: K_f = sum |G~_f| with G = (S * Ce) * inv_omega, equal bit for bit to the reference's in-order sum.
-double fast_pass2(const FastLayout& layout, const float* product, const ProductRange* ranges, float inv_omega,
-                  float t_de);
+/// Pass 2 over the `count` ranges pass 1 reported: K_f = sum |G~_f| with G = (S * Ce) * inv_omega, equal bit for bit to
+/// the reference's in-order sum.
+double fast_pass2(const FastLayout& layout, const float* product, const ProductRange* ranges, int count,
+                  float inv_omega, float t_de);
 
 /// sum of G = product * inv_omega over G >= t_de > 0, added in whatever order vectorises (fast_k.cpp). Equal to
 /// the in-order sum only while that is exact; fast_pass2 checks the condition.
-double fast_k_reassociated(const FastLayout& layout, const float* product, const ProductRange* ranges, float inv_omega,
-                           float t_de);
+double fast_k_reassociated(const FastLayout& layout, const float* product, const ProductRange* ranges, int count,
+                           float inv_omega, float t_de);
 
 /// Copies a frame's luminance into a padded plane (the padding is left as it is).
 void copy_luma(const FastLayout& layout, const FrameView& frame, std::uint8_t* plane);
