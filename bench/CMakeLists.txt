@@ -12,6 +12,13 @@ target_compile_options(bench_machine PRIVATE -Wno-psabi)
 if(TARGET lgmd_io)
   add_executable(baseline_naive baseline_naive.cpp)
   target_link_libraries(baseline_naive PRIVATE lgmd_io lgmd_core lgmd_warnings)
+  # The core alone on a clip's frames in memory, to set against the whole process (the CLI's own cost).
+  add_executable(bench_clip bench_clip.cpp)
+  target_link_libraries(bench_clip PRIVATE lgmd_io lgmd_core lgmd_warnings)
+  if(TARGET lgmd)
+    add_test(NAME BenchClip.TimesTheCoreOnAClipAndRefusesBadInput
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/bench_clip_test.sh $<TARGET_FILE:bench_clip> $<TARGET_FILE:lgmd>)
+  endif()
   add_executable(baseline_opencv baseline_opencv.cpp)
   target_include_directories(baseline_opencv SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
   target_link_libraries(baseline_opencv PRIVATE lgmd_io lgmd_core ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY}
