@@ -101,9 +101,14 @@ LGMD_ALWAYS_INLINE float summation_of(float e, float inh, float w_i) {
 // the first row's first cell in P_{f-1} and E_f, s at S's; rows are `stride` cells apart in all three. The R rows
 // share the P rows they read: each P row's pair sums P(x-1) + P(x+1) and P(x-2) + P(x+2) are made once for all
 // of them, and every distance class is a sum of a few 16-bit values (|sum| <= 8 * 255), exact in any order.
+//
+// The loop works with 8 * I (eight_inhibition_of) and W_I / 8, which give the same S bit for bit: E * 8I has E * I's
+// sign, and (W_I / 8) * 8I rounds like W_I * I, since W_I / 8 is exact for W_I >= 2^-123. Below that it is not,
+// but then |W_I * I| < 2^-113 (|I| < 2^10) is far below half an ulp of |E| >= 1, so both give S = E.
 template <SRule rule, int R>
 LGMD_ALWAYS_INLINE void summation_rows(const std::int16_t* __restrict p, const std::int16_t* __restrict e,
                                        float* __restrict s, ptrdiff_t count, ptrdiff_t stride, float w_i) {
+  const float w_i_8 = w_i * 0.125f;
   LGMD_IVDEP
   for (ptrdiff_t x = 0; x < count; ++x) {
     // P rows y-2 .. y+R+1 (index k = row - y + 2): centre value and pair sums.
@@ -125,9 +130,9 @@ LGMD_ALWAYS_INLINE void summation_rows(const std::int16_t* __restrict p, const s
       const auto diag = static_cast<std::int16_t>(near[k - 1] + near[k + 1]);
       const auto corner = static_cast<std::int16_t>(far[k - 2] + far[k + 2]);
       const auto knight = static_cast<std::int16_t>((far[k - 1] + far[k + 1]) + (near[k - 2] + near[k + 2]));
-      const float inh = inhibition_of(static_cast<std::int16_t>(2 * near_sum + far_sum),
-                                      static_cast<std::int16_t>(2 * diag + corner), knight);
-      s[r * stride + x] = summation_of<rule>(static_cast<float>(e[r * stride + x]), inh, w_i);
+      const float inh8 = eight_inhibition_of(static_cast<std::int16_t>(2 * near_sum + far_sum),
+                                             static_cast<std::int16_t>(2 * diag + corner), knight);
+      s[r * stride + x] = summation_of<rule>(static_cast<float>(e[r * stride + x]), inh8, w_i_8);
     }
   }
 }

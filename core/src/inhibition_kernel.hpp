@@ -36,6 +36,14 @@ inline float inhibition_of(std::int32_t near_far, std::int32_t diag_corner, std:
          static_cast<float>(knight) * kWKnight;
 }
 
+/// 8 * I of one cell, exactly: scaling by a power of two commutes with rounding (no value here is near
+/// overflow or underflow), so 8 * fl(fl(nf / 8 + fl(dc * Corner)) + fl(kn * Knight)) =
+/// fl(fl(nf + fl(dc * 8 Corner)) + fl(kn * 8 Knight)), one product fewer than inhibition_of.
+inline float eight_inhibition_of(std::int32_t near_far, std::int32_t diag_corner, std::int32_t knight) {
+  return (static_cast<float>(near_far) + static_cast<float>(diag_corner) * (8.0f * kWCorner)) +
+         static_cast<float>(knight) * (8.0f * kWKnight);
+}
+
 /// Ce of one cell from the three row sums r(x) = (S(x-1) + S(x)) + S(x+1) above, at and below it:
 /// the 3 x 3 box sum is added as rows, then scaled by the float nearest 1/9.
 inline float grouping_coefficient_of(float above, float at, float below) {

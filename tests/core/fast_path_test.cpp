@@ -136,6 +136,21 @@ TEST(FastPath, RectifiedRuleAndOtherParametersMatchReference) {
   }
 }
 
+// The fast path works with 8 * I and W_I / 8 (fast_pass.cpp): exact down to W_I = 2^-123; below it (W_I / 8
+// subnormal and rounded) S = E either way. Both rules, at both ends of W_I's range and across that boundary.
+TEST(FastPath, ExtremeInhibitionCoefficientsMatchReference) {
+  for (const double w_i : {0.0, 1e-45, 3e-39, 1e-38, 0x1p-123, 0x1.8p-126, 1e-30, 1e6}) {
+    for (const SRule rule : {SRule::literal, SRule::rectified}) {
+      SCOPED_TRACE(testing::Message() << "W_I " << w_i << (rule == SRule::literal ? " literal" : " rectified"));
+      Params params;
+      params.W_I = w_i;
+      params.s_rule = rule;
+      expect_same({99, 72}, noise({99, 72}, 4, 8), params);
+      expect_same({37, 11}, looming({37, 11}, 6, 2), params);
+    }
+  }
+}
+
 TEST(FastPath, FullSizeFramesMatchReference) {
   expect_same({640, 480}, noise({640, 480}, 4, 9), Params{}, 3);
   expect_same({640, 480}, looming({640, 480}, 5, 10), Params{}, 4);
