@@ -140,8 +140,8 @@ LGMD_ALWAYS_INLINE void summation_rows(const std::int16_t* __restrict p, const s
 // Ce_f and S_f * Ce_f of R consecutive rows, `count` cells from each row's first (running past the row as
 // summation_rows does); s points at S of the first row, product at its place in the product plane. Each S row's
 // row sums (S(x-1) + S(x)) + S(x+1) are made once for the (up to 3) rows that need them. Tracks max |Ce_f| (as
-// bits of a non-negative float, which order like the values) and the largest product (as int32 bits) over the
-// cells whose column mask is all ones (x < width), so cells past the row do not count.
+// bits of a non-negative float, which order like the values) over the cells whose column mask is all ones
+// (x < width), so cells past the row do not count, and an upper bound of the largest product (as int32 bits).
 // kMasked: count > width, so the cells past the row must be masked out of the maxima.
 template <int R, bool kMasked>
 LGMD_ALWAYS_INLINE void products_rows(const float* __restrict s, float* __restrict product,
@@ -163,7 +163,10 @@ LGMD_ALWAYS_INLINE void products_rows(const float* __restrict s, float* __restri
       const float v = s[r * stride + x] * ce;
       product[r * stride + x] = v;
       abs_bits = std::max(abs_bits, std::bit_cast<std::uint32_t>(ce) & mask & 0x7fffffffU);
-      top = std::max(top, static_cast<std::int32_t>(std::bit_cast<std::uint32_t>(v) & mask));
+      // Past the row, the rows above the block's last reach only padding cells (S = 0, so S * Ce = +-0) and the
+      // next row's cells (right values): only the last row's run reaches rows whose S may not be made yet.
+      const std::uint32_t top_mask = r == R - 1 ? mask : ~0U;
+      top = std::max(top, static_cast<std::int32_t>(std::bit_cast<std::uint32_t>(v) & top_mask));
     }
   }
   max_abs_ce = abs_bits;

@@ -38,8 +38,9 @@ struct FastLayout {
   [[nodiscard]] std::size_t scratch_bytes() const;
 };
 
-/// A range of rows of the S * Ce plane and the largest product in it, as the bits of the float taken as an
-/// int32 (they order like the floats for non-negative values; negative floats give negative ints).
+/// A range of rows of the S * Ce plane and an upper bound of its largest product (the largest, or 0 from a padding
+/// cell), as the bits of the float taken as an int32 (they order like the floats for non-negative values;
+/// negative floats give negative ints).
 struct ProductRange {
   int begin = 0;
   int end = 0;
