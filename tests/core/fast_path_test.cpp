@@ -68,8 +68,9 @@ void expect_same_maps(MapView fast, MapView ref, const char* name, int frame) {
 }
 
 // Runs both detectors over `frames`; records must be equal bit for bit. Maps are compared every `map_every` frames.
-void expect_same(Size size, const Frames& frames, const Params& params, int map_every = 1) {
-  std::vector<float> fast_ws(Detector::workspace_floats(size));
+// The fast detector's workspace starts as `fill` (create() owes nothing to its old contents).
+void expect_same(Size size, const Frames& frames, const Params& params, int map_every = 1, float fill = 0.0f) {
+  std::vector<float> fast_ws(Detector::workspace_floats(size), fill);
   std::vector<float> ref_ws(ReferenceDetector::workspace_floats(size));
   Expected<Detector> fast = Detector::create(size, params, fast_ws);
   Expected<ReferenceDetector> ref = ReferenceDetector::create(size, params, ref_ws);
@@ -148,6 +149,21 @@ TEST(FastPath, ExtremeInhibitionCoefficientsMatchReference) {
       expect_same({99, 72}, noise({99, 72}, 4, 8), params);
       expect_same({37, 11}, looming({37, 11}, 6, 2), params);
     }
+  }
+}
+
+// A workspace full of NaNs (as a caller's reused buffer might be) must not reach a record: the loops run past
+// row ends into cells no step has written yet, whose values must stay out of every result. Narrow frames run
+// furthest past their rows; no maps are read in between, so the workspace is never rewritten by them.
+TEST(FastPath, GarbageInTheWorkspaceNeverReachesARecord) {
+  Params low_threshold;
+  low_threshold.T_de = 5.0;
+  const float nan = std::nanf("");
+  for (const Size size : {Size{5, 5}, Size{6, 9}, Size{7, 8}, Size{9, 12}, Size{13, 7}, Size{14, 10}, Size{99, 72}}) {
+    SCOPED_TRACE(testing::Message() << size.width << "x" << size.height);
+    expect_same(size, noise(size, 6, 21), Params{}, 1000, nan);
+    expect_same(size, noise(size, 6, 22), low_threshold, 1000, nan);
+    expect_same(size, looming(size, 8, 23), low_threshold, 1000, nan);
   }
 }
 
