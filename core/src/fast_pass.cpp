@@ -165,7 +165,7 @@ LGMD_ALWAYS_INLINE void products_rows(const float* __restrict s, float* __restri
       abs_bits = std::max(abs_bits, std::bit_cast<std::uint32_t>(ce) & mask & 0x7fffffffU);
       // Past the row, the rows above the block's last reach padding cells (S = 0, so S * Ce = +-0) and the next
       // rows' cells, right values except in frames under 14 cells wide, whose runs reach two rows on. Values
-      // from rows the band has not finished are finite (the loops read only cells this step has written), so
+      // from rows the band has not finished are finite (the loops read only cells a step has written), so
       // at worst the bound is loose and pass 2 walks a block it could have skipped; the last row is masked.
       const std::uint32_t top_mask = r == R - 1 ? mask : ~0U;
       top = std::max(top, static_cast<std::int32_t>(std::bit_cast<std::uint32_t>(v) & top_mask));
