@@ -1,5 +1,5 @@
 # lgmd_core: the LGMD network. Dependency-free, no heap per frame, no exceptions, builds for Cortex-M4.
-add_library(lgmd_core STATIC
+set(lgmd_core_sources
   src/detector.cpp
   src/error.cpp
   src/fast_k.cpp
@@ -8,13 +8,24 @@ add_library(lgmd_core STATIC
   src/params.cpp
   src/record.cpp
   src/reference_detector.cpp)
-target_include_directories(lgmd_core PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE src)
-target_compile_options(lgmd_core PRIVATE -fno-exceptions -fno-rtti -ffp-contract=off)
-target_link_libraries(lgmd_core PRIVATE lgmd_core_warnings)
+function(lgmd_core_library name)
+  add_library(${name} STATIC ${lgmd_core_sources})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE src)
+  target_compile_options(${name} PRIVATE -fno-exceptions -fno-rtti -ffp-contract=off ${ARGN})
+  target_link_libraries(${name} PRIVATE lgmd_core_warnings)
+endfunction()
+lgmd_core_library(lgmd_core)
 # Only the K sum of the fast path may be reassociated: it is used only where it is exact (see fast_k.cpp).
 set_source_files_properties(src/fast_k.cpp PROPERTIES COMPILE_OPTIONS "-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 # The fast path's loops start at arbitrary cells of padded rows; peeling them to align one access would run up to
 # a vector's worth of cells one at a time per loop, which costs more than unaligned vector accesses do.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_property(SOURCE src/fast_pass.cpp src/fast_k.cpp APPEND PROPERTY COMPILE_OPTIONS "--param=vect-max-peeling-for-alignment=0")
+endif()
+# On x86-64 the fast path carries AVX-512, AVX2 and baseline clones and runs the one the CPU can; the tests build
+# the core once more for each of the other two alone, so that every clone is checked against the reference on
+# whatever machine runs them (tests/core).
+if(LGMD_TESTS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  lgmd_core_library(lgmd_core_x86_64 -march=x86-64 -DLGMD_NO_DISPATCH)
+  lgmd_core_library(lgmd_core_x86_64_v3 -march=x86-64-v3 -DLGMD_NO_DISPATCH)
 endif()
