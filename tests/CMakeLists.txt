@@ -6,9 +6,9 @@ include(GoogleTest)
 set(LGMD_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the shared test clips")
 get_filename_component(LGMD_SHARED_DATA "${LGMD_SHARED_DATA}" ABSOLUTE)
 
-# lgmd_add_test(NAME SOURCES... LIBS libs...)
+# lgmd_add_test(NAME SOURCES... LIBS libs... [DEFINES defs...] [PREFIX ctest-name-prefix])
 function(lgmd_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;LIBS;DEFINES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main lgmd_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/*.hpp
@@ -17,8 +17,9 @@ function(lgmd_add_test name)
   target_compile_definitions(${name} PRIVATE
     LGMD_SHARED_DATA="${LGMD_SHARED_DATA}"
     LGMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    LGMD_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    LGMD_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    ${ARG_DEFINES})
+  gtest_discover_tests(${name} TEST_PREFIX "${ARG_PREFIX}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 lgmd_add_component(core)

@@ -9,11 +9,7 @@ lgmd_add_test(core_fast_path_tests SOURCES fast_path_test.cpp rounding_bound_tes
 foreach(arch x86-64 x86-64-v3)
   string(REPLACE "-" "_" id ${arch})
   if(TARGET lgmd_core_${id})
-    set(name core_fast_path_tests_${id})
-    add_executable(${name} fast_path_test.cpp rounding_bound_test.cpp)
-    target_link_libraries(${name} PRIVATE lgmd_core_${id} GTest::gtest GTest::gtest_main lgmd_warnings)
-    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-    target_compile_definitions(${name} PRIVATE LGMD_TEST_ARCH="${arch}")
-    gtest_discover_tests(${name} TEST_PREFIX "${arch}/" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    lgmd_add_test(core_fast_path_tests_${id} SOURCES fast_path_test.cpp rounding_bound_test.cpp LIBS lgmd_core_${id}
+                  DEFINES LGMD_TEST_ARCH="${arch}" PREFIX "${arch}/")
   endif()
 endforeach()
