@@ -81,11 +81,12 @@ void BM_DetectorStep(benchmark::State& state) {
   const double cells = static_cast<double>(state.range(0)) * static_cast<double>(state.range(1));
   const auto iterations = static_cast<double>(state.iterations());
   state.counters["cells"] = cells;
-  // Work model of the fast path (docs/performance.md), per cell: 4.5 vector instructions in its AVX-512 clone
-  // (counted in the disassembly of its loops: I and S 2.4, Ce and S * Ce 1.1, E 0.55, K 0.5 on noise), nearly all
-  // on the two 512-bit vector ports; and 15 bytes of memory traffic (read L_f, L_{f-1} and the 16-bit P_{f-1};
-  // write L_f's copy, the 16-bit E_f and S * Ce, and read S * Ce back in pass 2).
-  state.counters["Gvec/s"] = benchmark::Counter(4.5 * cells * iterations / 1e9, benchmark::Counter::kIsRate);
+  // Work model of the fast path (docs/performance.md), per cell: 2.9 vector ALU instructions (loads and stores
+  // excluded) in its AVX-512 kernels (counted in the disassembly of their loops, core/src/avx512_kernels.cpp: I and
+  // S 1.6, Ce and S * Ce 0.63, E 0.25, K 0.4 on noise), all on the two 512-bit vector ports; and 15 bytes of
+  // memory traffic (read L_f, L_{f-1} and the 16-bit P_{f-1}; write L_f's copy, the 16-bit E_f and S * Ce, and
+  // read S * Ce back in pass 2).
+  state.counters["Gvec/s"] = benchmark::Counter(2.9 * cells * iterations / 1e9, benchmark::Counter::kIsRate);
   state.counters["GB/s"] = benchmark::Counter(15.0 * cells * iterations / 1e9, benchmark::Counter::kIsRate);
 }
 
@@ -114,4 +115,14 @@ BENCHMARK(BM_ReferenceStep)->Args({99, 72})->Args({640, 480})->Apply(timed_per_f
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // Which build of the fast path the numbers are for (x86-64-v4: the AVX-512 kernels).
+  benchmark::AddCustomContext("lgmd_fast_path", lgmd::Detector::instruction_set());
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
+    return 1;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,5 +1,6 @@
 # lgmd_core: the LGMD network. Dependency-free, no heap per frame, no exceptions, builds for Cortex-M4.
 set(lgmd_core_sources
+  src/avx512_kernels.cpp
   src/detector.cpp
   src/error.cpp
   src/fast_k.cpp

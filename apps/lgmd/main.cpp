@@ -1,16 +1,20 @@
 // lgmd: the command-line front end. Subcommands live in *_command.cpp, one file each.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "commands.hpp"
 #include "exit_status.hpp"
+#include "lgmd/core/detector.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "lgmd - bio-inspired LGMD collision detection for small quadcopters (Zhao et al., IJCNN 2018)\n"
       "Run `lgmd COMMAND --help` for a command's options and examples.",
       "lgmd"};
-  app.set_version_flag("--version", "lgmd " LGMD_VERSION);
+  // The fast path's build matters to anyone comparing timings, so the version names it.
+  app.set_version_flag("--version",
+                       std::string("lgmd " LGMD_VERSION " (fast path: ") + lgmd::Detector::instruction_set() + ")");
   app.require_subcommand(1);
   app.fallthrough(false);
   lgmd::cli::add_detect_command(app);

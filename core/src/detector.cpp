@@ -59,6 +59,10 @@ std::size_t Detector::workspace_floats(Size size) {
   return WorkspaceParts(size).total + kAlignFloats;  // room to align the start to 64 bytes
 }
 
+const char* Detector::instruction_set() {
+  return detail::fast_path_instruction_set();
+}
+
 Expected<Detector> Detector::create(Size size, const Params& params, std::span<float> workspace) {
   if (Expected<bool> ok = detail::check_create(size, params, workspace.size(), workspace_floats(size),
                                                "is smaller than Detector::workspace_floats(size)");

@@ -1,21 +1,55 @@
 // The reassociated K sum of the fast path. This file alone is compiled with -fassociative-math (core/CMakeLists.txt)
 // so that GCC may split the double sum into vector lanes: fast_pass2 uses the result only when every partial sum
-// of every order is exact, where reassociation cannot change a bit.
+// of every order is exact, where reassociation cannot change a bit. On CPUs with AVX-512 the sum of a run is
+// avx512_kernels.cpp's, which skips the cells without a G >= T_de.
 #include <bit>
 #include <cstddef>
 
+#include "avx512_kernels.hpp"
 #include "fast_pass.hpp"
-
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(LGMD_NO_DISPATCH)
-#define LGMD_DISPATCH __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define LGMD_DISPATCH
-#endif
 
 namespace lgmd::detail {
 
-LGMD_DISPATCH double fast_k_reassociated(const FastLayout& layout, const float* product, const ProductRange* ranges,
-                                         int count, float inv_omega, float t_de) {
+namespace {
+
+// Forced inline, so that each version below gets it vectorised for its own instruction set.
+inline __attribute__((always_inline)) double portable_kept_sum(const float* p, std::ptrdiff_t cells, float inv_omega,
+                                                               float t_de) {
+  double sum = 0.0;
+  for (std::ptrdiff_t i = 0; i < cells; ++i) {
+    const float g = p[i] * inv_omega;
+    sum += static_cast<double>(g >= t_de ? g : 0.0f);  // t_de > 0: a kept G is positive, |G| = G
+  }
+  return sum;
+}
+
+#if defined(LGMD_X86_DISPATCH)
+// One version per instruction set, resolved at the first call (an ifunc).
+__attribute__((target("arch=x86-64-v4"))) double kept_sum(const float* p, std::ptrdiff_t cells, float inv_omega,
+                                                          float t_de) {
+  return avx512::kept_sum(p, cells, inv_omega, t_de);
+}
+__attribute__((target("arch=x86-64-v3"))) double kept_sum(const float* p, std::ptrdiff_t cells, float inv_omega,
+                                                          float t_de) {
+  return portable_kept_sum(p, cells, inv_omega, t_de);
+}
+__attribute__((target("default"))) double kept_sum(const float* p, std::ptrdiff_t cells, float inv_omega, float t_de) {
+  return portable_kept_sum(p, cells, inv_omega, t_de);
+}
+#elif defined(LGMD_AVX512_KERNELS)
+double kept_sum(const float* p, std::ptrdiff_t cells, float inv_omega, float t_de) {
+  return avx512::kept_sum(p, cells, inv_omega, t_de);
+}
+#else
+double kept_sum(const float* p, std::ptrdiff_t cells, float inv_omega, float t_de) {
+  return portable_kept_sum(p, cells, inv_omega, t_de);
+}
+#endif
+
+}  // namespace
+
+double fast_k_reassociated(const FastLayout& layout, const float* product, const ProductRange* ranges, int count,
+                           float inv_omega, float t_de) {
   // x -> x * inv_omega is monotone: no cell of a range reaches T_de > 0 unless its largest product does
   // (max_bits <= 0: no positive product at all).
   const auto may_pass = [&](const ProductRange& range) {
@@ -38,12 +72,7 @@ LGMD_DISPATCH double fast_k_reassociated(const FastLayout& layout, const float* 
     // The cells between rows hold products of 0, which never reach T_de > 0.
     const float* p = product + layout.row(begin);
     const std::ptrdiff_t cells = (end - begin) * layout.stride - FastLayout::kLead;
-    double sum = 0.0;
-    for (std::ptrdiff_t i = 0; i < cells; ++i) {
-      const float g = p[i] * inv_omega;
-      sum += static_cast<double>(g >= t_de ? g : 0.0f);  // t_de > 0: a kept G is positive, |G| = G
-    }
-    k += sum;
+    k += kept_sum(p, cells, inv_omega, t_de);
   }
   return k;
 }

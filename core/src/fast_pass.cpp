@@ -15,8 +15,10 @@
 //    harmless values: E is 0 there (the luma planes are 0), so S is 0 there, the zero padding Ce needs.
 //  - Row loops run to whole vectors (FastLayout::row_cells) past the row's end; each cell there is computed
 //    from its own neighbourhood, so it is either right or, beyond the band, never used.
-//  - On x86-64 Linux, GCC builds each pass for AVX-512, AVX2 and baseline x86-64 and picks one when the program
-//    loads (target_clones); elsewhere (the Cortex-M4) the same portable loops are compiled once.
+//  - On x86-64 Linux, GCC builds pass 1 for AVX-512, AVX2 and baseline x86-64 and picks one when the program
+//    loads (function multiversioning); the AVX-512 version runs hand-written kernels for its 4-row blocks
+//    (avx512_kernels.cpp), the others GCC's vectorisation of the portable loops. Elsewhere (the Cortex-M4) the
+//    portable loops are compiled once.
 #include "fast_pass.hpp"
 
 #include <algorithm>
@@ -24,13 +26,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "avx512_kernels.hpp"
 #include "inhibition_kernel.hpp"
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(LGMD_NO_DISPATCH)
-#define LGMD_DISPATCH __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define LGMD_DISPATCH
-#endif
 #if defined(__clang__)
 #define LGMD_IVDEP _Pragma("clang loop vectorize(assume_safety)")
 #define LGMD_UNROLL _Pragma("unroll")
@@ -177,7 +175,8 @@ LGMD_ALWAYS_INLINE void products_rows(const float* __restrict s, float* __restri
 
 // Pass 1 band by band. The S buffer's local row k is frame row y0 - 2 + k: rows y0 - 2 and y0 - 1 come from the
 // band before (Ce of row y0 - 1 needs S of rows y0 - 2 .. y0), and a zero row follows the frame's last.
-template <SRule rule>
+// kAvx512: 4-row blocks run the AVX-512 kernels (avx512_kernels.hpp), which give the same bits.
+template <SRule rule, bool kAvx512>
 class Pass1 {
  public:
   LGMD_MEMBER_INLINE Pass1(const FastLayout& layout, const FastFrame& in)
@@ -231,6 +230,13 @@ class Pass1 {
   LGMD_MEMBER_INLINE void summation(int y0, int rows) {
     int y = y0;
     for (; y + 4 <= y0 + rows; y += 4) {
+#if defined(LGMD_AVX512_KERNELS)
+      if constexpr (kAvx512) {
+        avx512::summation_rows4(in_.p_prev + plane_row(y), in_.e + plane_row(y), s_ + local(y - y0 + 2), count_,
+                                stride_, in_.w_i, rule);
+        continue;
+      }
+#endif
       summation_rows<rule, 4>(in_.p_prev + plane_row(y), in_.e + plane_row(y), s_ + local(y - y0 + 2), count_, stride_,
                               in_.w_i);
     }
@@ -292,7 +298,12 @@ class Pass1 {
   LGMD_MEMBER_INLINE int product_block(int range, int y, int y0) {
     std::int32_t top = std::bit_cast<std::int32_t>(-__builtin_huge_valf());
     float* product = in_.product + plane_row(y);
-    if (count_ > w_) {
+#if defined(LGMD_AVX512_KERNELS)
+    if constexpr (kAvx512 && R == 4) {
+      avx512::products_rows4(s_ + local(y - y0 + 2), product, column_mask_, count_, w_, stride_, max_abs_ce_, top);
+    } else
+#endif
+        if (count_ > w_) {
       products_rows<R, true>(s_ + local(y - y0 + 2), product, column_mask_, count_, stride_, max_abs_ce_, top);
     } else {
       products_rows<R, false>(s_ + local(y - y0 + 2), product, column_mask_, count_, stride_, max_abs_ce_, top);
@@ -351,9 +362,61 @@ std::size_t FastLayout::scratch_bytes() const {
   return align64(buffer_cells(stride, band_rows + 3) * 4) + align64(static_cast<std::size_t>(row_cells()) * 4);
 }
 
-LGMD_DISPATCH FastSums fast_pass1(const FastLayout& layout, const FastFrame& in) {
-  return in.rule == SRule::literal ? Pass1<SRule::literal>(layout, in).run()
-                                   : Pass1<SRule::rectified>(layout, in).run();
+namespace {
+
+template <bool kAvx512>
+LGMD_ALWAYS_INLINE FastSums pass1(const FastLayout& layout, const FastFrame& in) {
+  return in.rule == SRule::literal ? Pass1<SRule::literal, kAvx512>(layout, in).run()
+                                   : Pass1<SRule::rectified, kAvx512>(layout, in).run();
+}
+
+#if defined(LGMD_X86_DISPATCH)
+// One version per instruction set; the first call resolves which (an ifunc).
+__attribute__((target("arch=x86-64-v4"))) FastSums pass1_for_cpu(const FastLayout& layout, const FastFrame& in) {
+  return pass1<true>(layout, in);
+}
+__attribute__((target("arch=x86-64-v3"))) FastSums pass1_for_cpu(const FastLayout& layout, const FastFrame& in) {
+  return pass1<false>(layout, in);
+}
+__attribute__((target("default"))) FastSums pass1_for_cpu(const FastLayout& layout, const FastFrame& in) {
+  return pass1<false>(layout, in);
+}
+// Resolved by the same rules, so it names the version above that this CPU runs.
+__attribute__((target("arch=x86-64-v4"))) const char* version_for_cpu() {
+  return "x86-64-v4";
+}
+__attribute__((target("arch=x86-64-v3"))) const char* version_for_cpu() {
+  return "x86-64-v3";
+}
+__attribute__((target("default"))) const char* version_for_cpu() {
+  return "x86-64";
+}
+#endif
+
+}  // namespace
+
+const char* fast_path_instruction_set() {
+#if defined(LGMD_X86_DISPATCH)
+  return version_for_cpu();
+#elif defined(LGMD_AVX512_KERNELS)
+  return "x86-64-v4";
+#elif defined(__x86_64__) && defined(__AVX2__)
+  return "x86-64-v3";
+#elif defined(__x86_64__)
+  return "x86-64";
+#else
+  return "portable";
+#endif
+}
+
+FastSums fast_pass1(const FastLayout& layout, const FastFrame& in) {
+#if defined(LGMD_X86_DISPATCH)
+  return pass1_for_cpu(layout, in);
+#elif defined(LGMD_AVX512_KERNELS)
+  return pass1<true>(layout, in);
+#else
+  return pass1<false>(layout, in);
+#endif
 }
 
 namespace {

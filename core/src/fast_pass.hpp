@@ -68,6 +68,9 @@ struct FastSums {
   int ranges = 0;           ///< entries written to FastFrame::ranges, in row order
 };
 
+/// The instruction set of the pass 1 this CPU runs (Detector::instruction_set).
+const char* fast_path_instruction_set();
+
 /// Pass 1: E_f (= P_f), I_f from P_{f-1}, S_f, Ce_f band by band; stores E_f and S_f * Ce_f and copies L_f.
 FastSums fast_pass1(const FastLayout& layout, const FastFrame& in);
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "lgmd/core/detector.hpp"
 #include "lgmd/io/record_format.hpp"
 #include "lgmd/io/y4m.hpp"
 
@@ -196,6 +197,8 @@ TEST(DetectCli, HelpAndVersion) {
   const CommandResult version = run_lgmd("--version");
   EXPECT_EQ(version.status, 0);
   EXPECT_EQ(version.out.substr(0, 5), "lgmd ");
+  EXPECT_NE(version.out.find(std::string("(fast path: ") + Detector::instruction_set() + ")"), std::string::npos)
+      << version.out;
   EXPECT_NE(run_lgmd("").status, 0);
   EXPECT_NE(run_lgmd("frobnicate").status, 0);
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "lgmd/core/detector.hpp"
@@ -116,6 +117,23 @@ void expect_same(Size size, const Frames& frames, const Params& params, int map_
 // 9 at 640 wide) with 1, 2 or many rows.
 const Size kSizes[] = {{5, 5},   {6, 5},     {5, 9},  {7, 11}, {17, 13},  {33, 8},   {99, 72},
                        {100, 7}, {161, 121}, {5, 65}, {7, 66}, {640, 10}, {640, 11}, {300, 129}};
+
+// The tests below check the fast path this CPU runs, so they must know which it is: the best this CPU can run
+// (x86-64-v4 has the hand-written AVX-512 kernels), or the one instruction set this binary's core was built for.
+TEST(FastPath, RunsTheBuildForThisCpu) {
+  const std::string runs = Detector::instruction_set();
+#if defined(LGMD_TEST_ARCH)
+  EXPECT_EQ(runs, LGMD_TEST_ARCH);
+#elif defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+  const char* best = __builtin_cpu_supports("x86-64-v4")   ? "x86-64-v4"
+                     : __builtin_cpu_supports("x86-64-v3") ? "x86-64-v3"
+                                                           : "x86-64";
+  EXPECT_EQ(runs, best);
+  testing::Test::RecordProperty("instruction_set", runs);
+#else
+  EXPECT_FALSE(runs.empty());
+#endif
+}
 
 TEST(FastPath, NoiseMatchesReferenceAtManySizes) {
   std::uint32_t seed = 1;

@@ -28,6 +28,11 @@ class Detector {
   /// about 2.5 of them, the rest holds the layer maps when they are asked for).
   static std::size_t workspace_floats(Size size);
 
+  /// The build of step()'s fast path this CPU runs: "x86-64-v4" (hand-written AVX-512 kernels), "x86-64-v3"
+  /// (AVX2) or "x86-64", picked when the program loads on x86-64 Linux; the build's own elsewhere ("portable"
+  /// off x86-64). The records are the same bits with every one.
+  static const char* instruction_set();
+
   /// Checks the size and the parameters, then builds a detector in its reset state.
   static Expected<Detector> create(Size size, const Params& params, std::span<float> workspace);
 
