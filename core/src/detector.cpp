@@ -134,10 +134,18 @@ Expected<Record> Detector::step(const FrameView& frame) {
     detail::copy_luma(layout, frame, luma_[0]);
   }
   auto* ranges = static_cast<detail::ProductRange*>(ranges_);
-  const detail::FastFrame in{frame,         luma_[0],     luma_[1],
-                             p_planes_[0],  p_planes_[1], product_,
-                             ranges,        scratch_,     static_cast<float>(params_.W_I),
-                             params_.s_rule};
+  const detail::FastFrame in{frame,
+                             luma_[0],
+                             luma_[1],
+                             p_planes_[0],
+                             p_planes_[1],
+                             product_,
+                             ranges,
+                             scratch_,
+                             static_cast<float>(params_.W_I),
+                             params_.s_rule,
+                             static_cast<float>(params_.C_w),
+                             static_cast<float>(params_.T_de)};
   const detail::FastSums sums = detail::fast_pass1(layout, in);
   const float omega = detail::omega_of(sums.max_abs_ce, params_);
   const double k =

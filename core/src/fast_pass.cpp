@@ -28,6 +28,7 @@
 
 #include "avx512_kernels.hpp"
 #include "inhibition_kernel.hpp"
+#include "reference_layers.hpp"
 
 #if defined(__clang__)
 #define LGMD_IVDEP _Pragma("clang loop vectorize(assume_safety)")
@@ -189,6 +190,8 @@ class Pass1 {
         count_(layout.row_cells()) {
     s_ = static_cast<float*>(in.scratch);
     column_mask_ = reinterpret_cast<std::uint32_t*>(s_ + align64(buffer_cells(stride_, b_ + 3) * 4) / 4);
+    stage_ = reinterpret_cast<float*>(column_mask_) + align64(static_cast<std::size_t>(count_) * 4) / 4;
+    staged_ = layout.stages_products();
     for (ptrdiff_t x = 0; x < count_; ++x) {
       column_mask_[x] = x < w_ ? ~0U : 0U;
     }
@@ -294,25 +297,48 @@ class Pass1 {
     return range;
   }
 
+  // Ce_f and S_f * Ce_f of rows y .. y + R - 1 into `out` (products_rows, or its AVX-512 kernel).
+  template <int R>
+  LGMD_MEMBER_INLINE void block_products(int y, int y0, float* out, std::int32_t& top) {
+    const float* s = s_ + local(y - y0 + 2);
+#if defined(LGMD_AVX512_KERNELS)
+    if constexpr (kAvx512 && R == 4) {
+      avx512::products_rows4(s, out, column_mask_, count_, w_, stride_, max_abs_ce_, top);
+      return;
+    }
+#endif
+    if (count_ > w_) {
+      products_rows<R, true>(s, out, column_mask_, count_, stride_, max_abs_ce_, top);
+    } else {
+      products_rows<R, false>(s, out, column_mask_, count_, stride_, max_abs_ce_, top);
+    }
+  }
+
+  // One block of rows, a range of its own whose largest product lets pass 2 skip it. Where the layout stages
+  // products (FastLayout::stages_products), a 4-row block is made in the staging buffer and reaches the plane only
+  // if its largest product can pass T_de with the frame's omega. max|Ce| only grows over the frame, so omega only
+  // grows and 1 / omega only shrinks: a block that fails with max|Ce| so far fails with the frame's too, and pass 2
+  // (whose test is this one with the final 1 / omega) skips it, stale cells and all. A block after one that could
+  // pass goes to the plane directly (as in noise, where all do), so that the copy is not paid for every block.
   template <int R>
   LGMD_MEMBER_INLINE int product_block(int range, int y, int y0) {
     std::int32_t top = std::bit_cast<std::int32_t>(-__builtin_huge_valf());
     float* product = in_.product + plane_row(y);
-#if defined(LGMD_AVX512_KERNELS)
-    if constexpr (kAvx512 && R == 4) {
-      avx512::products_rows4(s_ + local(y - y0 + 2), product, column_mask_, count_, w_, stride_, max_abs_ce_, top);
-    } else
-#endif
-        if (count_ > w_) {
-      products_rows<R, true>(s_ + local(y - y0 + 2), product, column_mask_, count_, stride_, max_abs_ce_, top);
-    } else {
-      products_rows<R, false>(s_ + local(y - y0 + 2), product, column_mask_, count_, stride_, max_abs_ce_, top);
-    }
+    const bool stage = R == 4 && staged_ && !last_kept_;
+    float* out = stage ? stage_ : product;
+    block_products<R>(y, y0, out, top);
     // The padding cells after each row get S * Ce = 0 (S is 0 there), as pass 2 expects; the cells the loop ran
     // past them into belong to later rows, which overwrite them.
     for (int r = 0; r < R; ++r) {
-      product[r * stride_ + w_] = 0.0f;
-      product[r * stride_ + w_ + 1] = 0.0f;
+      out[r * stride_ + w_] = 0.0f;
+      out[r * stride_ + w_ + 1] = 0.0f;
+    }
+    if (R == 4 && staged_) {
+      const float inv_omega = 1.0f / omega_of(std::bit_cast<float>(max_abs_ce_), in_.c_w);
+      last_kept_ = std::bit_cast<float>(top) * inv_omega >= in_.t_de;
+      if (stage && last_kept_) {
+        std::memcpy(product, stage_, static_cast<std::size_t>(R * stride_) * sizeof(float));
+      }
     }
     in_.ranges[range] = ProductRange{y, y + R, top};
     return range + 1;
@@ -332,6 +358,9 @@ class Pass1 {
   ptrdiff_t count_;  // cells of a row the loops walk (whole vectors)
   float* s_ = nullptr;
   std::uint32_t* column_mask_ = nullptr;
+  float* stage_ = nullptr;  // 4 rows of S * Ce (product_block)
+  bool staged_ = false;
+  bool last_kept_ = false;  // the last staged-layout block could pass T_de
   std::uint32_t max_abs_ce_ = 0;
   FastSums sums_;
 };
@@ -359,7 +388,14 @@ std::ptrdiff_t FastLayout::row_cells() const {
 }
 
 std::size_t FastLayout::scratch_bytes() const {
-  return align64(buffer_cells(stride, band_rows + 3) * 4) + align64(static_cast<std::size_t>(row_cells()) * 4);
+  return align64(buffer_cells(stride, band_rows + 3) * 4) + align64(static_cast<std::size_t>(row_cells()) * 4) +
+         align64(buffer_cells(stride, 4) * 4);
+}
+
+bool FastLayout::stages_products() const {
+  // While the product plane stays in the L2 cache, writing it all costs less than staging and copying.
+  constexpr std::size_t kPlaneBytes = 512 * 1024;
+  return plane_cells() * sizeof(float) > kPlaneBytes;
 }
 
 namespace {

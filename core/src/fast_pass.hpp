@@ -36,6 +36,9 @@ struct FastLayout {
   [[nodiscard]] std::ptrdiff_t row_cells() const;
   /// Bytes of pass 1's band buffers (aligned to 64 bytes inside).
   [[nodiscard]] std::size_t scratch_bytes() const;
+  /// Whether pass 1 makes each 4-row block of S * Ce in a staging buffer and copies it to the product plane only
+  /// if it can pass T_de (frames whose plane would not stay in the L2 cache).
+  [[nodiscard]] bool stages_products() const;
 };
 
 /// A range of rows of the S * Ce plane and an upper bound of its largest product (the largest, or 0 from a padding
@@ -54,11 +57,14 @@ struct FastFrame {
   std::uint8_t* copy;          ///< receives L_f (must not alias prev)
   const std::int16_t* p_prev;  ///< P_{f-1} (the E plane of the step before)
   std::int16_t* e;             ///< receives E_f = P_f = L_f - L_{f-1}
-  float* product;              ///< receives S_f * Ce_f, a padded plane
+  float* product;              ///< receives S_f * Ce_f, a padded plane (blocks no cell of which can pass T_de may
+                               ///< be left as they were: pass 2 skips them)
   ProductRange* ranges;        ///< receives up to layout.ranges() entries (FastSums::ranges of them)
   void* scratch;               ///< layout.scratch_bytes() bytes, 64-byte aligned
   float w_i;                   ///< W_I
   SRule rule;
+  float c_w;   ///< C_w (omega_of), and
+  float t_de;  ///< T_de as pass 2 tests it: together they tell blocks that cannot pass
 };
 
 /// What pass 1 learns about the whole frame.

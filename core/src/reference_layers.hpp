@@ -28,8 +28,11 @@ double reference_grouping(const float* s, const float* ce, float* g, std::size_t
 double reference_mean_abs(const float* values, std::size_t cells);
 
 /// omega_f = 0.01 + max|Ce_f| / C_w (model.md step 6), in float as both paths compute it.
+inline float omega_of(float max_ce, float c_w) {
+  return 0.01f + max_ce / c_w;
+}
 inline float omega_of(float max_ce, const Params& params) {
-  return 0.01f + max_ce / static_cast<float>(params.C_w);
+  return omega_of(max_ce, static_cast<float>(params.C_w));
 }
 
 inline std::size_t cells_of(Size size) {

@@ -203,6 +203,30 @@ TEST(FastPath, FullSizeFramesMatchReference) {
   expect_same({640, 480}, looming({640, 480}, 5, 10), Params{}, 4);
 }
 
+// Frames whose product plane would not stay in the L2 cache make each 4-row block in a staging buffer and keep
+// only those that can pass T_de with the frame's omega (FastLayout::stages_products); pass 2 must skip every
+// block left out, whose plane cells are stale (here: NaN).
+TEST(FastPath, StagedProductBlocksMatchReference) {
+  const Size size{400, 340};
+  Params rectified;
+  rectified.s_rule = SRule::rectified;
+  Params low_threshold;  // T_de = 0: every block with a product >= 0 is kept
+  low_threshold.T_de = 0.0;
+  low_threshold.W_I = 2.5;
+  Params odd;
+  odd.T_de = 37.3;
+  odd.C_w = 0.7;
+  odd.W_I = 0.3;
+  Params strict;  // few blocks kept
+  strict.T_de = 3000.0;
+  const float nan = std::nanf("");
+  for (const Params& params : {Params{}, rectified, low_threshold, odd, strict}) {
+    expect_same(size, looming(size, 6, 31), params, 1000, nan);
+    expect_same(size, flashes(size, 5), params, 1000, nan);
+  }
+  expect_same(size, noise(size, 3, 32), Params{}, 1000, nan);
+}
+
 TEST(FastPath, StridedYuyvViewsMatchReference) {
   const Size size{21, 10};
   std::mt19937 rng(12);
