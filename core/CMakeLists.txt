@@ -23,9 +23,9 @@ set_source_files_properties(src/fast_k.cpp PROPERTIES COMPILE_OPTIONS "-fassocia
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_property(SOURCE src/fast_pass.cpp src/fast_k.cpp APPEND PROPERTY COMPILE_OPTIONS "--param=vect-max-peeling-for-alignment=0")
 endif()
-# On x86-64 the fast path carries AVX-512, AVX2 and baseline clones and runs the one the CPU can; the tests build
-# the core once more for each of the other two alone, so that every clone is checked against the reference on
-# whatever machine runs them (tests/core).
+# On x86-64 the fast path carries AVX-512 (with the kernels of avx512_kernels.cpp), AVX2 and baseline versions and
+# runs the one the CPU can; the tests build the core once more for each of the other two alone, so that every
+# version is checked against the reference on whatever machine runs them (tests/core).
 if(LGMD_TESTS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   lgmd_core_library(lgmd_core_x86_64 -march=x86-64 -DLGMD_NO_DISPATCH)
   lgmd_core_library(lgmd_core_x86_64_v3 -march=x86-64-v3 -DLGMD_NO_DISPATCH)

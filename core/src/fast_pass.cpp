@@ -9,7 +9,8 @@
 //  - Pass 1 walks the frame in bands of rows: E_f, S_f (into a band buffer that stays in cache), then Ce_f and
 //    S_f * Ce_f. Only S_f * Ce_f reaches a frame-sized plane: omega_f needs max|Ce_f| of the whole frame before
 //    G_f can be thresholded, so that is pass 2, which skips every block of rows whose largest product cannot
-//    reach T_de.
+//    reach T_de. In large frames a block that cannot reach it even with max|Ce| so far never reaches the plane
+//    (product_block).
 //  - Planes and the band buffer share one layout (FastLayout): rows `width + 2` apart with two zero cells
 //    between them and zero rows above and below, so loops need no bounds checks, and padding cells compute
 //    harmless values: E is 0 there (the luma planes are 0), so S is 0 there, the zero padding Ce needs.

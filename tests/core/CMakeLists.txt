@@ -4,7 +4,7 @@ lgmd_add_test(core_tests
 lgmd_add_test(core_integer_tests SOURCES integer_detector_test.cpp integer_format_test.cpp integer_tolerance_test.cpp LIBS lgmd_core)
 lgmd_add_test(core_fast_path_tests SOURCES fast_path_test.cpp rounding_bound_test.cpp LIBS lgmd_core)
 
-# Every clone of the dispatching build, each alone (core/CMakeLists.txt): the same tests, prefixed with the
+# Every version of the dispatching build, each alone (core/CMakeLists.txt): the same tests, prefixed with the
 # instruction set; they skip on a CPU that lacks it.
 foreach(arch x86-64 x86-64-v3)
   string(REPLACE "-" "_" id ${arch})
