@@ -5,7 +5,8 @@
 //    halves (an extract and two sign extensions), and keeps a sliding window of five P rows, so nothing spills;
 //    S goes back to cell order with one two-source permute per 16 cells.
 //  - products_rows4 addresses its six S rows from two pointers and the stride, where GCC keeps one pointer per
-//    row and spills them; the column mask is applied only where a row ends.
+//    row and spills them; the column mask is applied only where a row ends, and max |Ce| takes one vrangeps per
+//    two values (the larger magnitude, sign cleared) instead of two ANDs and a max.
 //  - kept_sum skips every 64 cells without a G >= T_de, where the vectorised loop converts and adds them all.
 // Every function here carries target("arch=x86-64-v4") and is called only by the fast path's x86-64-v4 version
 // (or in a build for AVX-512 alone), so no AVX-512 instruction reaches a CPU without it.
@@ -162,8 +163,9 @@ LGMD_AVX512_INLINE __m512 row_sum(const float* at) {
   return _mm512_add_ps(_mm512_add_ps(_mm512_loadu_ps(at - 1), _mm512_loadu_ps(at)), _mm512_loadu_ps(at + 1));
 }
 
-LGMD_AVX512_INLINE __m512i masked_bits(__m512 v, __m512i mask) {
-  return _mm512_and_si512(_mm512_castps_si512(v), mask);
+// max(|a|, |b|) in one vrangeps (imm 0b1011: the input of larger magnitude, sign bit cleared).
+LGMD_AVX512_INLINE __m512 max_abs(__m512 a, __m512 b) {
+  return _mm512_range_ps(a, b, 0x0b);
 }
 
 struct ProductMaxima {
@@ -197,16 +199,14 @@ LGMD_AVX512_INLINE void products_step(const char* sa, const char* sb, char* pa, 
   _mm512_storeu_ps(reinterpret_cast<float*>(pa + rs), v1);
   _mm512_storeu_ps(reinterpret_cast<float*>(pb), v2);
   _mm512_storeu_ps(reinterpret_cast<float*>(pb + rs), v3);
-  __m512i abs_mask = _mm512_set1_epi32(0x7fffffff);
   __m512i last = _mm512_castps_si512(v3);
+  __m512 ce = max_abs(max_abs(c0, c1), max_abs(c2, c3));
   if constexpr (kMasked) {
     const __m512i columns = _mm512_loadu_si512(column_mask);
-    abs_mask = _mm512_and_si512(abs_mask, columns);
+    ce = _mm512_castsi512_ps(_mm512_and_si512(_mm512_castps_si512(ce), columns));
     last = _mm512_and_si512(last, columns);  // products_rows masks the block's last row only
   }
-  m.abs_ce = _mm512_max_epu32(m.abs_ce,
-                              _mm512_max_epu32(_mm512_max_epu32(masked_bits(c0, abs_mask), masked_bits(c1, abs_mask)),
-                                               _mm512_max_epu32(masked_bits(c2, abs_mask), masked_bits(c3, abs_mask))));
+  m.abs_ce = _mm512_max_epu32(m.abs_ce, _mm512_castps_si512(ce));
   m.product =
       _mm512_max_epi32(m.product, _mm512_max_epi32(_mm512_max_epi32(_mm512_castps_si512(v0), _mm512_castps_si512(v1)),
                                                    _mm512_max_epi32(_mm512_castps_si512(v2), last)));

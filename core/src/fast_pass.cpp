@@ -369,9 +369,10 @@ class Pass1 {
 }  // namespace
 
 FastLayout::FastLayout(Size size) : width(size.width), height(size.height), stride(size.width + 2) {
-  // A band buffer (S: 4 bytes per cell and row) of about 16 KiB, so that it stays in the L1 cache with the P
-  // rows the band reads; 4 to 64 rows.
-  constexpr ptrdiff_t kBudget = 16384;
+  // A band buffer (S: 4 bytes per cell and row) of about 8 KiB, so that it stays in the L1 cache with the P and E
+  // rows the band reads and the product rows it writes (16 KiB was 1-3% slower up to 320 x 240, 4 KiB 7% slower
+  // at 99 x 72); 4 to 64 rows.
+  constexpr ptrdiff_t kBudget = 8192;
   const ptrdiff_t rows = kBudget / (4 * stride) - 3;
   band_rows = static_cast<int>(std::clamp<ptrdiff_t>(rows, 4, 64) / 4 * 4);  // whole blocks of summation_rows
 }
