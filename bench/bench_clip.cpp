@@ -1,8 +1,11 @@
 // The core alone on a real clip: all frames are read into memory first (through the same lgmd_io reader as
 // `lgmd detect`), then a fresh Detector steps through them REPEAT times. Set against the whole-process time of
 // `lgmd detect` on the same clip (script/bench), the difference is the CLI's own per-frame cost: reading and
-// mapping the file, handing frames over, formatting records.
-// Usage: bench_clip INPUT [--repeat N]   prints the fastest and the median CPU time per frame, in microseconds.
+// mapping the file, handing frames over, formatting records. The frames in memory outlive the run, so the core
+// reads them in place (FrameLifetime::until_next_step), as `lgmd detect` does with a memory-mapped Y4M file;
+// --copy makes it copy each frame instead, as for frames from a decoder or a camera.
+// Usage: bench_clip INPUT [--repeat N] [--copy]   prints the fastest and the median CPU time per frame, in
+// microseconds.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -24,7 +27,7 @@ double cpu_seconds() {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: bench_clip INPUT [--repeat N]   (N from 1 to 1000)\n");
+  std::fprintf(stderr, "usage: bench_clip INPUT [--repeat N] [--copy]   (N from 1 to 1000)\n");
   return 2;
 }
 
@@ -33,8 +36,11 @@ int usage() {
 int main(int argc, char** argv) {
   const char* input = nullptr;
   int repeat = 5;
+  lgmd::FrameLifetime lifetime = lgmd::FrameLifetime::until_next_step;
   for (int a = 1; a < argc; ++a) {
-    if (std::strcmp(argv[a], "--repeat") == 0 && a + 1 < argc) {
+    if (std::strcmp(argv[a], "--copy") == 0) {
+      lifetime = lgmd::FrameLifetime::until_return;
+    } else if (std::strcmp(argv[a], "--repeat") == 0 && a + 1 < argc) {
       char* end = nullptr;
       const long n = std::strtol(argv[++a], &end, 10);
       if (*end != '\0' || n < 1 || n > 1000) return usage();
@@ -68,16 +74,16 @@ int main(int argc, char** argv) {
       lgmd::Detector detector = *lgmd::Detector::create(size, lgmd::Params{}, workspace);
       const double start = cpu_seconds();
       for (std::size_t f = 0; f < count; ++f) {
-        checksum += detector.step(lgmd::FrameView::gray(frames.data() + f * bytes, size))->K;
+        checksum += detector.step(lgmd::FrameView::gray(frames.data() + f * bytes, size), lifetime)->K;
       }
       per_frame.push_back((cpu_seconds() - start) / static_cast<double>(count));
     }
     std::sort(per_frame.begin(), per_frame.end());
     std::printf(
-        "core alone, %zu frames of %dx%d in memory, %d runs: %.2f us per frame fastest, %.2f median "
+        "core alone, %zu frames of %dx%d in memory (%s), %d runs: %.2f us per frame fastest, %.2f median "
         "(checksum %.6g)\n",
-        count, size.width, size.height, repeat, 1e6 * per_frame.front(), 1e6 * per_frame[per_frame.size() / 2],
-        checksum / repeat);
+        count, size.width, size.height, lifetime == lgmd::FrameLifetime::until_return ? "copied" : "read in place",
+        repeat, 1e6 * per_frame.front(), 1e6 * per_frame[per_frame.size() / 2], checksum / repeat);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_clip: %s\n", e.what());

@@ -62,7 +62,8 @@ void timed_per_frame(benchmark::internal::Benchmark* b) {
   b->ComputeStatistics("min", fastest);
 }
 
-template <typename Detector, auto kFrames = &noise_frames>
+// kKept: the frames (all in memory for the run) are read in place, FrameLifetime::until_next_step.
+template <typename Detector, auto kFrames = &noise_frames, bool kKept = false>
 void step_frames(benchmark::State& state) {
   const lgmd::Size size{static_cast<int>(state.range(0)), static_cast<int>(state.range(1))};
   std::vector<float> workspace(Detector::workspace_floats(size));
@@ -70,7 +71,14 @@ void step_frames(benchmark::State& state) {
   const auto frames = kFrames(size);
   std::size_t k = 0;
   for (auto _ : state) {
-    auto record = detector.step(lgmd::FrameView::gray(frames[k++ % frames.size()].data(), size));
+    const lgmd::FrameView frame = lgmd::FrameView::gray(frames[k++ % frames.size()].data(), size);
+    auto record = [&] {
+      if constexpr (kKept) {
+        return detector.step(frame, lgmd::FrameLifetime::until_next_step);
+      } else {
+        return detector.step(frame);
+      }
+    }();
     benchmark::DoNotOptimize(record);
   }
   state.SetItemsProcessed(state.iterations());
@@ -94,6 +102,18 @@ BENCHMARK(BM_DetectorStep)
     ->Args({99, 72})
     ->Args({160, 120})
     ->Args({320, 240})
+    ->Args({640, 480})
+    ->Args({1280, 720})
+    ->Args({1920, 1080})
+    ->Apply(timed_per_frame);
+
+// The same frames read in place (no copy of L_f), as `lgmd detect` reads a memory-mapped Y4M file.
+void BM_DetectorStepKept(benchmark::State& state) {
+  step_frames<lgmd::Detector, &noise_frames, true>(state);
+}
+
+BENCHMARK(BM_DetectorStepKept)
+    ->Args({99, 72})
     ->Args({640, 480})
     ->Args({1280, 720})
     ->Args({1920, 1080})

@@ -102,6 +102,7 @@ void Detector::reset() {
   const WorkspaceParts parts(size_);
   float* base = product_ - parts.product;  // the luma and P planes come before the product plane
   std::fill(base, product_, 0.0f);
+  kept_ = FrameView{};
   frame_index_ = 0;
   spike_run_ = 0;
   abs_p_sum_ = 0;
@@ -119,7 +120,7 @@ Expected<bool> Detector::set_params(const Params& params) {
   return true;
 }
 
-Expected<Record> Detector::step(const FrameView& frame) {
+Expected<Record> Detector::step(const FrameView& frame, FrameLifetime lifetime) {
   if (frame.data == nullptr) {
     return Error{"frame", "has no pixel data"};
   }
@@ -129,14 +130,23 @@ Expected<Record> Detector::step(const FrameView& frame) {
   const std::size_t n = cells_of(size_);
   const detail::FastLayout layout(size_);
   maps_current_ = false;
+  // Kept frames are read in rows of bytes; strided ones (YUYV) are copied as before.
+  const bool keep = lifetime == FrameLifetime::until_next_step && frame.pixel_stride == 1;
   if (frame_index_ == 0) {
     // No predecessor: with L_{-1} = L_0, E_0 = P_0 = 0, and P_{-1} = 0 (the reset plane), as model.md requires.
-    detail::copy_luma(layout, frame, luma_[0]);
+    kept_ = keep ? frame : FrameView{};
+    if (!keep) {
+      detail::copy_luma(layout, frame, luma_[0]);
+    }
   }
+  // L_{f-1}: the caller's frame of the last step, or the plane its copy went to.
+  const bool in_plane = kept_.data == nullptr;
+  const FrameView previous = in_plane ? FrameView{luma_[0] + layout.row(0), size_, layout.stride, 1} : kept_;
   auto* ranges = static_cast<detail::ProductRange*>(ranges_);
   const detail::FastFrame in{frame,
-                             luma_[0],
-                             luma_[1],
+                             previous,
+                             in_plane ? luma_[0] : nullptr,
+                             keep ? nullptr : luma_[1],
                              p_planes_[0],
                              p_planes_[1],
                              product_,
@@ -150,8 +160,12 @@ Expected<Record> Detector::step(const FrameView& frame) {
   const float omega = detail::omega_of(sums.max_abs_ce, params_);
   const double k =
       detail::fast_pass2(layout, product_, ranges, sums.ranges, 1.0f / omega, static_cast<float>(params_.T_de));
-  // L_f becomes L_{f-1} and P_f becomes P_{f-1}; the old planes receive the next frame's.
-  std::swap(luma_[0], luma_[1]);
+  // L_f becomes L_{f-1} (where the caller keeps it, or its copy) and P_f becomes P_{f-1}; the old planes receive
+  // the next frame's.
+  kept_ = keep ? frame : FrameView{};
+  if (!keep) {
+    std::swap(luma_[0], luma_[1]);
+  }
   std::swap(p_planes_[0], p_planes_[1]);
   // P is integral, so this is exactly the reference's double sum of |P_{f-1}| / n.
   const double ffi = static_cast<double>(abs_p_sum_) / static_cast<double>(n);

@@ -267,22 +267,41 @@ class Pass1 {
     }
   }
 
-  // Copies L_f's rows into the kept plane and makes E_f = L_f - L_{f-1} (next frame's P_{f-1}) with sum |E_f|.
+  // Copies L_f's rows into the luma plane (unless the caller keeps the frame) and makes E_f = L_f - L_{f-1}
+  // (next frame's P_{f-1}) with sum |E_f|.
   LGMD_MEMBER_INLINE void excitation(int y0, int rows) {
-    for (int y = y0; y < y0 + rows; ++y) {
-      const std::uint8_t* row = in_.frame.data + static_cast<ptrdiff_t>(y) * in_.frame.row_pitch;
-      std::uint8_t* out = in_.copy + plane_row(y);
-      if (in_.frame.pixel_stride == 1) {
-        std::memcpy(out, row, static_cast<std::size_t>(w_));
-      } else {
-        for (int x = 0; x < w_; ++x) {
-          out[x] = row[static_cast<ptrdiff_t>(x) * in_.frame.pixel_stride];
+    if (in_.copy != nullptr) {
+      for (int y = y0; y < y0 + rows; ++y) {
+        const std::uint8_t* row = frame_row(y);
+        std::uint8_t* out = in_.copy + plane_row(y);
+        if (in_.frame.pixel_stride == 1) {
+          std::memcpy(out, row, static_cast<std::size_t>(w_));
+        } else {
+          for (int x = 0; x < w_; ++x) {
+            out[x] = row[static_cast<ptrdiff_t>(x) * in_.frame.pixel_stride];
+          }
         }
       }
+      if (in_.prev != nullptr) {
+        // Both in planes: the rows and the two padding cells after each (0 - 0), exactly the band's cells.
+        const ptrdiff_t at = plane_row(y0);
+        sums_.abs_e += difference(in_.copy + at, in_.prev + at, in_.e + at, rows * stride_);
+        return;
+      }
     }
-    // The rows and the two padding cells after each (0 - 0): exactly the band's cells, for the sum.
-    const ptrdiff_t at = plane_row(y0);
-    sums_.abs_e += difference(in_.copy + at, in_.prev + at, in_.e + at, rows * stride_);
+    // Row by row where a frame is the caller's, from the frame itself where it is packed.
+    for (int y = y0; y < y0 + rows; ++y) {
+      const std::uint8_t* now = in_.frame.pixel_stride == 1 ? frame_row(y) : in_.copy + plane_row(y);
+      const std::uint8_t* before = in_.previous.data + static_cast<ptrdiff_t>(y) * in_.previous.row_pitch;
+      std::int16_t* e = in_.e + plane_row(y);
+      sums_.abs_e += difference(now, before, e, w_);
+      e[w_] = 0;  // the padding after the row
+      e[w_ + 1] = 0;
+    }
+  }
+
+  [[nodiscard]] LGMD_MEMBER_INLINE const std::uint8_t* frame_row(int y) const {
+    return in_.frame.data + static_cast<ptrdiff_t>(y) * in_.frame.row_pitch;
   }
 
   // Ce_f and S_f * Ce_f of frame rows [from, to) of the band starting at y0, four rows at a time, each block a

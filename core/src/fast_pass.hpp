@@ -53,8 +53,10 @@ struct ProductRange {
 /// Inputs of pass 1 for one frame f. Planes are padded (FastLayout) and zero outside the frame's cells.
 struct FastFrame {
   FrameView frame;             ///< L_f as given by the caller
-  const std::uint8_t* prev;    ///< L_{f-1}
-  std::uint8_t* copy;          ///< receives L_f (must not alias prev)
+  FrameView previous;          ///< L_{f-1}: a frame the caller kept (pixel_stride 1), or the luma plane as a view
+  const std::uint8_t* prev;    ///< L_{f-1} when it is the luma plane (`previous` views it), else null
+  std::uint8_t* copy;          ///< receives L_f (must not alias prev), or null: the caller keeps it (then
+                               ///< frame.pixel_stride is 1)
   const std::int16_t* p_prev;  ///< P_{f-1} (the E plane of the step before)
   std::int16_t* e;             ///< receives E_f = P_f = L_f - L_{f-1}
   float* product;              ///< receives S_f * Ce_f, a padded plane (blocks no cell of which can pass T_de may

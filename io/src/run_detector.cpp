@@ -57,6 +57,14 @@ class Workspace {
   std::size_t bytes_ = 0;
 };
 
+// One step; only the float detector can read a kept frame in place.
+Expected<Record> step(Detector& detector, const FrameView& frame, FrameLifetime lifetime) {
+  return detector.step(frame, lifetime);
+}
+Expected<Record> step(IntegerDetector& detector, const FrameView& frame, FrameLifetime /*lifetime*/) {
+  return detector.step(frame);
+}
+
 // The loop for either detector: they share create/step, differing only in their workspace's type.
 template <typename DetectorT, typename Word, std::size_t (*kWords)(Size)>
 std::int64_t run(FrameSource& source, const Params& params, const std::function<void(const Record&)>& on_record,
@@ -70,6 +78,9 @@ std::int64_t run(FrameSource& source, const Params& params, const std::function<
   DetectorT& detector = *made;
   Live<DetectorT> live(detector);
   FrameView frame;
+  // Frames of a memory-mapped file stay where they are: the float detector reads the last one in place.
+  const FrameLifetime lifetime =
+      source.views_outlive_reads() ? FrameLifetime::until_next_step : FrameLifetime::until_return;
   std::int64_t frames = 0;
   for (;;) {
     if (before_frame) {
@@ -78,7 +89,7 @@ std::int64_t run(FrameSource& source, const Params& params, const std::function<
     if (!source.read_view(frame)) {
       break;
     }
-    Expected<Record> record = detector.step(frame);
+    Expected<Record> record = step(detector, frame, lifetime);
     if (!record) {
       fail(info.name + ": frame " + std::to_string(frames) + ": ", record.error());
     }

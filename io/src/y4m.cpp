@@ -135,6 +135,8 @@ class Y4mSource final : public FrameSource {
     return more;
   }
 
+  [[nodiscard]] bool views_outlive_reads() const override { return file_.mapped(); }
+
   bool read_view(FrameView& out) override {
     if (!file_.mapped()) return FrameSource::read_view(out);
     const std::uint8_t* pixels = nullptr;

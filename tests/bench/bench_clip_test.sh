@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # bench_clip on a small generated clip: prints a positive time per frame and the same checksum as `lgmd detect`'s
-# K column, and refuses bad arguments and bad files with one line and a non-zero exit.
+# K column, reading the frames in place or (--copy) copying them, and refuses bad arguments and bad files with one
+# line and a non-zero exit.
 # Usage: bench_clip_test.sh BENCH_CLIP LGMD
 set -euo pipefail
 bench=$1
@@ -15,12 +16,15 @@ clip="$dir/clip.y4m"
     head -c 192 /dev/urandom
   done
 } >"$clip"
-out=$("$bench" "$clip" --repeat 3)
-echo "$out"
-grep -Eq '^core alone, 4 frames of 16x12 in memory, 3 runs: [0-9]+[.][0-9]{2} us per frame fastest' <<<"$out"
 want=$("$lgmd" detect "$clip" -q | awk -F, 'NR > 1 {k += $2} END {printf "%.6g", k}')
-got=$(sed -E 's/.*checksum ([^)]*)\).*/\1/' <<<"$out")
-[[ "$got" == "$want" ]] || { echo "checksum $got, lgmd detect's K sum $want"; exit 1; }
+for mode in "read in place|" "copied|--copy"; do
+  IFS='|' read -r name flag <<<"$mode"
+  out=$("$bench" "$clip" --repeat 3 ${flag:+"$flag"})
+  echo "$out"
+  grep -Eq "^core alone, 4 frames of 16x12 in memory \\($name\\), 3 runs: [0-9]+[.][0-9]{2} us per frame fastest" <<<"$out"
+  got=$(sed -E 's/.*checksum ([^)]*)\).*/\1/' <<<"$out")
+  [[ "$got" == "$want" ]] || { echo "checksum $got, lgmd detect's K sum $want"; exit 1; }
+done
 
 expect_fail() {  # expect_fail CODE ARGS...: exit CODE and one line on stderr
   local code=$1 rc=0

@@ -82,8 +82,10 @@ void expect_same_maps(MapView fast, MapView ref, const char* name, int frame) {
 }
 
 // Runs both detectors over `frames`; records must be equal bit for bit. Maps are compared every `map_every` frames.
-// The fast detector's workspace starts as `fill` (create() owes nothing to its old contents).
-void expect_same(Size size, const Frames& frames, const Params& params, int map_every = 1, float fill = 0.0f) {
+// The fast detector's workspace starts as `fill` (create() owes nothing to its old contents); it is told that frame
+// f lives `lifetime(f)` (all frames outlive the run).
+void expect_same(Size size, const Frames& frames, const Params& params, int map_every = 1, float fill = 0.0f,
+                 FrameLifetime (*lifetime)(int) = nullptr) {
   std::vector<float> fast_ws(Detector::workspace_floats(size), fill);
   std::vector<float> ref_ws(ReferenceDetector::workspace_floats(size));
   Expected<Detector> fast = Detector::create(size, params, fast_ws);
@@ -93,7 +95,7 @@ void expect_same(Size size, const Frames& frames, const Params& params, int map_
   int spikes = 0;
   for (const auto& pixels : frames) {
     const FrameView view = FrameView::gray(pixels.data(), size);
-    const Record a = *fast->step(view);
+    const Record a = *fast->step(view, lifetime != nullptr ? lifetime(f) : FrameLifetime::until_return);
     const Record b = *ref->step(view);
     // Bound: exact equality (0 ulp) of K, kappa and ffi, and identical flags and command.
     ASSERT_EQ(a.K, b.K) << size.width << "x" << size.height << " frame " << f;
@@ -240,6 +242,85 @@ TEST(FastPath, StridedYuyvViewsMatchReference) {
     const FrameView view = FrameView::yuyv_luma(yuyv.data(), size, 2 * size.width + 6);
     ASSERT_EQ(*fast.step(view), *ref.step(view)) << "frame " << f;
   }
+}
+
+// Frames the caller keeps (FrameLifetime::until_next_step) are read in place as L_{f-1}; the records must not
+// change, whether every frame is kept, or kept and copied frames alternate (L_{f-1} then moves between the
+// caller's frame and the detector's plane), at sizes whose rows the loops cannot run as one.
+FrameLifetime always_kept(int) {
+  return FrameLifetime::until_next_step;
+}
+FrameLifetime kept_at_odd(int f) {
+  return f % 2 == 1 ? FrameLifetime::until_next_step : FrameLifetime::until_return;
+}
+FrameLifetime kept_in_runs(int f) {
+  return f % 5 < 3 ? FrameLifetime::until_next_step : FrameLifetime::until_return;
+}
+
+TEST(FastPath, KeptFramesMatchReference) {
+  for (const Size size : kSizes) {
+    SCOPED_TRACE(testing::Message() << size.width << "x" << size.height);
+    expect_same(size, noise(size, 6, 41), Params{}, 2, 0.0f, always_kept);
+    expect_same(size, looming(size, 7, 42), Params{}, 3, 0.0f, kept_at_odd);
+    expect_same(size, flashes(size, 9), Params{}, 4, 0.0f, kept_in_runs);
+  }
+  const Size full{640, 480};
+  expect_same(full, looming(full, 4, 43), Params{}, 1000, 0.0f, kept_at_odd);
+}
+
+// A kept frame is L_{f-1} of the next step as it then is: if the caller breaks the promise and changes it, the
+// next step sees the change (so nothing was copied). Padded rows (row_pitch > width) are read row by row.
+TEST(FastPath, KeptFramesAreReadInPlace) {
+  const Size size{37, 21};
+  const std::ptrdiff_t pitch = size.width + 5;
+  Frames frames = noise(Size{static_cast<int>(pitch), size.height}, 3, 44);
+  std::vector<float> fast_ws(Detector::workspace_floats(size));
+  std::vector<float> ref_ws(ReferenceDetector::workspace_floats(size));
+  Detector fast = *Detector::create(size, Params{}, fast_ws);
+  ReferenceDetector ref = *ReferenceDetector::create(size, Params{}, ref_ws);
+  const auto view = [&](std::size_t f) { return FrameView{frames[f].data(), size, pitch, 1}; };
+  ASSERT_EQ(*fast.step(view(0), FrameLifetime::until_next_step), *ref.step(view(0)));
+  ASSERT_EQ(*fast.step(view(1), FrameLifetime::until_next_step), *ref.step(view(1)));
+  const Record promised = *ref.step(view(2));
+  std::fill(frames[1].begin(), frames[1].end(), std::uint8_t{0});
+  const Record broken = *fast.step(view(2));
+  EXPECT_NE(broken.K, promised.K);
+  EXPECT_EQ(broken.ffi, promised.ffi) << "the FFI is |P_{f-1}|, made in the last step from the frame as it was";
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      ASSERT_EQ(fast.p().at(x, y), static_cast<float>(view(2).at(x, y))) << "P = L_f - 0 at " << x << "," << y;
+    }
+  }
+}
+
+// Frames with pixel_stride != 1 are copied even when the caller keeps them: changing them after the step changes
+// nothing. And reset() forgets a kept frame.
+TEST(FastPath, StridedKeptFramesAreCopiedAndResetForgetsKeptFrames) {
+  const Size size{21, 10};
+  std::mt19937 rng(13);
+  std::vector<float> fast_ws(Detector::workspace_floats(size));
+  std::vector<float> ref_ws(ReferenceDetector::workspace_floats(size));
+  Detector fast = *Detector::create(size, Params{}, fast_ws);
+  ReferenceDetector ref = *ReferenceDetector::create(size, Params{}, ref_ws);
+  std::vector<std::uint8_t> yuyv(static_cast<std::size_t>(2 * size.width) * size.height);
+  for (int f = 0; f < 6; ++f) {
+    for (auto& b : yuyv) b = static_cast<std::uint8_t>(rng());
+    const FrameView view = FrameView::yuyv_luma(yuyv.data(), size, 2 * size.width);
+    ASSERT_EQ(*fast.step(view, FrameLifetime::until_next_step), *ref.step(view)) << "frame " << f;
+  }
+  const Frames frames = looming(size, 4, 14);
+  fast.reset();
+  ref.reset();
+  for (const auto& pixels : frames) {
+    const FrameView view = FrameView::gray(pixels.data(), size);
+    ASSERT_EQ(*fast.step(view, FrameLifetime::until_next_step), *ref.step(view));
+  }
+  fast.reset();
+  ref.reset();
+  const FrameView first = FrameView::gray(frames[3].data(), size);
+  const FrameView second = FrameView::gray(frames[0].data(), size);
+  ASSERT_EQ(*fast.step(first), *ref.step(first));
+  ASSERT_EQ(*fast.step(second), *ref.step(second));
 }
 
 TEST(FastPath, ResetAndLiveParameterChangesMatchReference) {

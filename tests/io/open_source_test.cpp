@@ -33,6 +33,35 @@ TEST(OpenSource, Y4mIsRecognisedByContentWhateverItsName) {
   EXPECT_EQ(test::read_all(*source).size(), 2U);
 }
 
+// A mapped Y4M file's views stay put after later reads, so the detector may read the last frame in place
+// (FrameLifetime::until_next_step); sources that read into a buffer of their own say they do not.
+TEST(OpenSource, OnlyMappedY4mViewsOutliveReads) {
+  TempDir dir;
+  write_mono_y4m(dir.file("clip.y4m"), {5, 3}, 3);
+  auto mapped = open_source(dir.file("clip.y4m"), {});
+  ASSERT_TRUE(mapped->views_outlive_reads());
+  FrameView first;
+  FrameView second;
+  ASSERT_TRUE(mapped->read_view(first));
+  ASSERT_TRUE(mapped->read_view(second));
+  EXPECT_NE(first.data, second.data);
+  for (int x = 0; x < 5; ++x) {
+    EXPECT_EQ(first.at(x, 2), static_cast<std::uint8_t>(10 + x)) << "frame 0, still in place after frame 1's read";
+  }
+  test::write_file(dir.file("frame.pgm"), [] {
+    Bytes pgm;
+    test::append(pgm, "P5 2 2 255\n");
+    pgm.insert(pgm.end(), {1, 2, 3, 4});
+    return pgm;
+  }());
+  EXPECT_FALSE(open_source(dir.file("frame.pgm"), {})->views_outlive_reads());
+  OpenOptions yuyv;
+  yuyv.yuyv = true;
+  yuyv.yuyv_size = Size{2, 2};
+  test::write_file(dir.file("raw.yuyv"), Bytes(8, 7));
+  EXPECT_FALSE(open_source(dir.file("raw.yuyv"), yuyv)->views_outlive_reads());
+}
+
 TEST(OpenSource, Y4mExtensionWithBadContentIsAY4mError) {
   TempDir dir;
   test::write_file(dir.file("bad.y4m"), {'n', 'o', 'p', 'e', '\n'});

@@ -17,6 +17,12 @@ inline constexpr int kMinFrameSide = 5;
 /// Largest accepted frame side; bounds the workspace a bad header can ask for.
 inline constexpr int kMaxFrameSide = 8192;
 
+/// How long the pixels of a frame given to Detector::step stay valid and unchanged.
+enum class FrameLifetime {
+  until_return,     ///< only during the call: the detector keeps a copy of the frame for the next step
+  until_next_step,  ///< until the next step() returns: the detector reads L_{f-1} there instead of a copy
+};
+
 /// The detector for frames of one size. It keeps no heap memory of its own: the caller supplies
 /// a workspace of workspace_floats(size) floats (a static array on a microcontroller, a vector
 /// on a host) that must outlive the detector. step() allocates nothing and never throws.
@@ -39,8 +45,11 @@ class Detector {
   Detector() = default;
 
   /// Runs one frame through the network. Fails only if the frame's size differs from the
-  /// detector's or its data is null.
-  Expected<Record> step(const FrameView& frame);
+  /// detector's or its data is null. With FrameLifetime::until_next_step the caller promises that the
+  /// frame's pixels stay valid and unchanged until the next step() returns (as a memory-mapped file's or
+  /// a sequence held in memory do): the next step then reads L_{f-1} from them, and this one copies nothing.
+  /// The records are the same bits either way. Frames with pixel_stride != 1 are copied regardless.
+  Expected<Record> step(const FrameView& frame, FrameLifetime lifetime = FrameLifetime::until_return);
 
   /// Forgets all history: the next frame is frame 0 again.
   void reset();
@@ -80,6 +89,7 @@ class Detector {
   // L_{f-1} and the plane for L_f, 8-bit with zero padding (fast_pass.hpp's layout), and likewise P_{f-1}
   // and the plane for P_f, 16-bit.
   std::uint8_t* luma_[2] = {};
+  FrameView kept_{};  // L_{f-1} where the caller keeps it (FrameLifetime::until_next_step); else null, luma_[0]
   std::int16_t* p_planes_[2] = {};
   std::uint64_t abs_p_sum_ = 0;  // sum |P_{f-1}| for the next step's FFI
   float* product_ = nullptr;     // S * Ce of the last step, padded; holds the G map after map accessors

@@ -55,6 +55,9 @@ class FrameSource {
     out = view_frame_.view();
     return true;
   }
+  /// Whether read_view's views stay valid (and unchanged) while the source lives, not only until the next read:
+  /// a memory-mapped file's do, so the detector may read the last frame in place (FrameLifetime).
+  [[nodiscard]] virtual bool views_outlive_reads() const { return false; }
   /// Index of the next frame read() will return (0-based), for error messages.
   [[nodiscard]] virtual std::int64_t next_frame() const = 0;
 
