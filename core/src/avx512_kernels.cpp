@@ -64,8 +64,7 @@ LGMD_AVX512_INLINE SummationConstants summation_constants(float w_i) {
 template <SRule rule>
 LGMD_AVX512_INLINE __m512 summation16(__m512 near_far, __m512 diag_corner, __m512 knight, __m512 e,
                                       const SummationConstants& k) {
-  const __m512 inh8 =
-      _mm512_add_ps(_mm512_add_ps(near_far, _mm512_mul_ps(diag_corner, k.corner8)), _mm512_mul_ps(knight, k.knight8));
+  const __m512 inh8 = _mm512_fmadd_ps(knight, k.knight8, _mm512_fmadd_ps(diag_corner, k.corner8, near_far));
   const __mmask16 same_sign = _mm512_cmp_ps_mask(_mm512_mul_ps(e, inh8), _mm512_setzero_ps(), _CMP_GT_OQ);
   if constexpr (rule == SRule::literal) {
     return _mm512_mask_sub_ps(e, same_sign, e, _mm512_mul_ps(k.w_i_8, inh8));

@@ -2,7 +2,7 @@
 // records are bit-identical; what changes is the work and the memory traffic:
 //  - I from integer class sums (inhibition_kernel.hpp): every distance class of the 5 x 5 kernel is a sum of
 //    P_{f-1} values, exact 16-bit integer work (|class sum| <= 8 * 255, 32 cells per AVX-512 vector); floats
-//    start at inhibition_of's three products. Rows are made four at a time, so each P row's pair sums
+//    start at inhibition_of's two fused multiply-adds. Rows are made four at a time, so each P row's pair sums
 //    P(x-1) + P(x+1) and P(x-2) + P(x+2) serve every output row that needs them. Ce shares S's row sums alike.
 //  - E_f = P_f is kept as a 16-bit plane: it is the next frame's P_{f-1}, so P is made once per frame, and
 //    sum |E_f| (exact, in integers) is the next frame's FFI.
@@ -105,7 +105,8 @@ LGMD_ALWAYS_INLINE float summation_of(float e, float inh, float w_i) {
 // The loop works with 8 * I (eight_inhibition_of) and W_I / 8, which give the same S bit for bit: E * 8I has E * I's
 // sign, and (W_I / 8) * 8I rounds like W_I * I, since W_I / 8 is exact for W_I >= 2^-123. Below that it is not,
 // but then |W_I * I| < 2^-113 (|I| < 2^10) is far below half an ulp of |E| >= 1, so both give S = E.
-template <SRule rule, int R>
+// kFma: the instruction set has fused multiply-adds (eight_inhibition_of).
+template <SRule rule, int R, bool kFma>
 LGMD_ALWAYS_INLINE void summation_rows(const std::int16_t* __restrict p, const std::int16_t* __restrict e,
                                        float* __restrict s, ptrdiff_t count, ptrdiff_t stride, float w_i) {
   const float w_i_8 = w_i * 0.125f;
@@ -130,8 +131,8 @@ LGMD_ALWAYS_INLINE void summation_rows(const std::int16_t* __restrict p, const s
       const auto diag = static_cast<std::int16_t>(near[k - 1] + near[k + 1]);
       const auto corner = static_cast<std::int16_t>(far[k - 2] + far[k + 2]);
       const auto knight = static_cast<std::int16_t>((far[k - 1] + far[k + 1]) + (near[k - 2] + near[k + 2]));
-      const float inh8 = eight_inhibition_of(static_cast<std::int16_t>(2 * near_sum + far_sum),
-                                             static_cast<std::int16_t>(2 * diag + corner), knight);
+      const float inh8 = eight_inhibition_of<kFma>(static_cast<std::int16_t>(2 * near_sum + far_sum),
+                                                   static_cast<std::int16_t>(2 * diag + corner), knight);
       s[r * stride + x] = summation_of<rule>(static_cast<float>(e[r * stride + x]), inh8, w_i_8);
     }
   }
@@ -177,8 +178,9 @@ LGMD_ALWAYS_INLINE void products_rows(const float* __restrict s, float* __restri
 
 // Pass 1 band by band. The S buffer's local row k is frame row y0 - 2 + k: rows y0 - 2 and y0 - 1 come from the
 // band before (Ce of row y0 - 1 needs S of rows y0 - 2 .. y0), and a zero row follows the frame's last.
-// kAvx512: 4-row blocks run the AVX-512 kernels (avx512_kernels.hpp), which give the same bits.
-template <SRule rule, bool kAvx512>
+// kAvx512: 4-row blocks run the AVX-512 kernels (avx512_kernels.hpp), which give the same bits. kFma: the
+// instruction set has fused multiply-adds.
+template <SRule rule, bool kAvx512, bool kFma>
 class Pass1 {
  public:
   LGMD_MEMBER_INLINE Pass1(const FastLayout& layout, const FastFrame& in)
@@ -241,12 +243,12 @@ class Pass1 {
         continue;
       }
 #endif
-      summation_rows<rule, 4>(in_.p_prev + plane_row(y), in_.e + plane_row(y), s_ + local(y - y0 + 2), count_, stride_,
-                              in_.w_i);
+      summation_rows<rule, 4, kFma>(in_.p_prev + plane_row(y), in_.e + plane_row(y), s_ + local(y - y0 + 2), count_,
+                                    stride_, in_.w_i);
     }
     for (; y < y0 + rows; ++y) {
-      summation_rows<rule, 1>(in_.p_prev + plane_row(y), in_.e + plane_row(y), s_ + local(y - y0 + 2), count_, stride_,
-                              in_.w_i);
+      summation_rows<rule, 1, kFma>(in_.p_prev + plane_row(y), in_.e + plane_row(y), s_ + local(y - y0 + 2), count_,
+                                    stride_, in_.w_i);
     }
     // The padding cells after each row are S = 0 (E is 0 there); the loops above need not have reached them.
     for (int k = 2; k < rows + 2; ++k) {
@@ -421,22 +423,30 @@ bool FastLayout::stages_products() const {
 
 namespace {
 
-template <bool kAvx512>
+template <bool kAvx512, bool kFma>
 LGMD_ALWAYS_INLINE FastSums pass1(const FastLayout& layout, const FastFrame& in) {
-  return in.rule == SRule::literal ? Pass1<SRule::literal, kAvx512>(layout, in).run()
-                                   : Pass1<SRule::rectified, kAvx512>(layout, in).run();
+  return in.rule == SRule::literal ? Pass1<SRule::literal, kAvx512, kFma>(layout, in).run()
+                                   : Pass1<SRule::rectified, kAvx512, kFma>(layout, in).run();
 }
+
+// Whether a build for one instruction set (no dispatch) has the FMA instruction: GCC says so for x86 with FMA and
+// for the Cortex-M4F's VFPv4.
+#if defined(__FP_FAST_FMAF)
+constexpr bool kBuildHasFma = true;
+#else
+constexpr bool kBuildHasFma = false;
+#endif
 
 #if defined(LGMD_X86_DISPATCH)
 // One version per instruction set; the first call resolves which (an ifunc).
 __attribute__((target("arch=x86-64-v4"))) FastSums pass1_for_cpu(const FastLayout& layout, const FastFrame& in) {
-  return pass1<true>(layout, in);
+  return pass1<true, true>(layout, in);
 }
 __attribute__((target("arch=x86-64-v3"))) FastSums pass1_for_cpu(const FastLayout& layout, const FastFrame& in) {
-  return pass1<false>(layout, in);
+  return pass1<false, true>(layout, in);
 }
 __attribute__((target("default"))) FastSums pass1_for_cpu(const FastLayout& layout, const FastFrame& in) {
-  return pass1<false>(layout, in);
+  return pass1<false, false>(layout, in);
 }
 // Resolved by the same rules, so it names the version above that this CPU runs.
 __attribute__((target("arch=x86-64-v4"))) const char* version_for_cpu() {
@@ -470,9 +480,9 @@ FastSums fast_pass1(const FastLayout& layout, const FastFrame& in) {
 #if defined(LGMD_X86_DISPATCH)
   return pass1_for_cpu(layout, in);
 #elif defined(LGMD_AVX512_KERNELS)
-  return pass1<true>(layout, in);
+  return pass1<true, true>(layout, in);
 #else
-  return pass1<false>(layout, in);
+  return pass1<false, kBuildHasFma>(layout, in);
 #endif
 }
 

@@ -1,5 +1,5 @@
 // The lateral-inhibition weights w_I of model.md step 3 (0.25 / distance, centre 0), and the float arithmetic of
-// one cell's I, S and Ce that the reference and the fast path share, so that both round alike.
+// one cell's I and Ce that the reference and the fast path share, so that both round alike.
 #pragma once
 
 #include <cstdint>
@@ -27,21 +27,39 @@ inline constexpr float kInhibition[5][5] = {
 //     = (2*near + far) / 8 + Corner * (2*diag + corner) + Knight * knight,
 // where near, far, diag, corner, knight are the sums of P_{f-1} over the cells at each distance class. P is
 // integral (a difference of 8-bit frames), so those class sums are exact integers (|sum| <= 8 * 255) whatever
-// order they are added in, and I costs three products and two adds, each rounded once, in this fixed order.
+// order they are added in, and I costs two fused multiply-adds, each rounded once, in this fixed order:
+//   I = fma(knight, Knight, fma(2*diag + corner, Corner, (2*near + far) / 8)).
 static_assert(kWFar * 2.0f == kWNear && kWCorner * 2.0f == kWDiag);
+
+/// fl(a * b + c), rounded once, for the inhibition's operands only: a an integer class sum (|a| < 2^12), b a weight
+/// (a float in [2^-4, 1)) and c on the grid of 2^-27 with |c| < 2^14. The double product (at most 36 bits) and the
+/// double sum (at most 41 bits, all on that grid) are then exact, so the one rounding to float is the fused
+/// multiply-add's. This is how code without an FMA instruction (the reference, baseline x86-64) gets the bits
+/// that code with one (AVX2, AVX-512, the Cortex-M4F) gets from it.
+inline float fused_multiply_add(float a, float b, float c) {
+  return static_cast<float>(static_cast<double>(a) * static_cast<double>(b) + static_cast<double>(c));
+}
 
 /// I of one cell from its integer class sums: near_far = 2*near + far, diag_corner = 2*diag + corner.
 inline float inhibition_of(std::int32_t near_far, std::int32_t diag_corner, std::int32_t knight) {
-  return (static_cast<float>(near_far) * 0.125f + static_cast<float>(diag_corner) * kWCorner) +
-         static_cast<float>(knight) * kWKnight;
+  return fused_multiply_add(
+      static_cast<float>(knight), kWKnight,
+      fused_multiply_add(static_cast<float>(diag_corner), kWCorner, static_cast<float>(near_far) * 0.125f));
 }
 
 /// 8 * I of one cell, exactly: scaling by a power of two commutes with rounding (no value here is near
-/// overflow or underflow), so 8 * fl(fl(nf / 8 + fl(dc * Corner)) + fl(kn * Knight)) =
-/// fl(fl(nf + fl(dc * 8 Corner)) + fl(kn * 8 Knight)), one product fewer than inhibition_of.
+/// overflow or underflow), so 8 * fma(kn, Knight, fma(dc, Corner, nf / 8)) = fma(kn, 8 Knight, fma(dc, 8 Corner,
+/// nf)), one product fewer than inhibition_of. kHardwareFma: with the FMA instruction (same bits).
+template <bool kHardwareFma>
 inline float eight_inhibition_of(std::int32_t near_far, std::int32_t diag_corner, std::int32_t knight) {
-  return (static_cast<float>(near_far) + static_cast<float>(diag_corner) * (8.0f * kWCorner)) +
-         static_cast<float>(knight) * (8.0f * kWKnight);
+  const float nf = static_cast<float>(near_far);
+  const float dc = static_cast<float>(diag_corner);
+  const float kn = static_cast<float>(knight);
+  if constexpr (kHardwareFma) {
+    return __builtin_fmaf(kn, 8.0f * kWKnight, __builtin_fmaf(dc, 8.0f * kWCorner, nf));
+  } else {
+    return fused_multiply_add(kn, 8.0f * kWKnight, fused_multiply_add(dc, 8.0f * kWCorner, nf));
+  }
 }
 
 /// Ce of one cell from the three row sums r(x) = (S(x-1) + S(x)) + S(x+1) above, at and below it:
