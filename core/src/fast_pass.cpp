@@ -204,10 +204,8 @@ class Pass1 {
 
   LGMD_MEMBER_INLINE FastSums run() {
     int range = 0;
-    prefetch_frame(0);
     for (int y0 = 0; y0 < h_; y0 += b_) {
       const int rows = std::min(b_, h_ - y0);
-      prefetch_frame(y0 + b_);  // the caller's next rows come from memory while this band computes
       excitation(y0, rows);
       summation(y0, rows);
       // Ce of rows y0 - 1 .. y0 + rows - 2: the row below each is in this band.
@@ -254,18 +252,6 @@ class Pass1 {
     for (int k = 2; k < rows + 2; ++k) {
       s_[local(k + 1) - kLead] = 0.0f;
       s_[local(k + 1) - kLead + 1] = 0.0f;
-    }
-  }
-
-  // Asks for the caller's frame rows of the band starting at y0 to be brought into the cache.
-  LGMD_MEMBER_INLINE void prefetch_frame(int y0) const {
-    const int end = std::min(h_, y0 + b_);
-    const ptrdiff_t bytes = static_cast<ptrdiff_t>(w_ - 1) * in_.frame.pixel_stride + 1;
-    for (int y = y0; y < end; ++y) {
-      const std::uint8_t* row = in_.frame.data + static_cast<ptrdiff_t>(y) * in_.frame.row_pitch;
-      for (ptrdiff_t at = 0; at < bytes; at += 64) {
-        __builtin_prefetch(row + at, 0, 3);
-      }
     }
   }
 
