@@ -3,9 +3,10 @@
 // `lgmd detect` on the same clip (script/bench), the difference is the CLI's own per-frame cost: reading and
 // mapping the file, handing frames over, formatting records. The frames in memory outlive the run, so the core
 // reads them in place (FrameLifetime::until_next_step), as `lgmd detect` does with a memory-mapped Y4M file;
-// --copy makes it copy each frame instead, as for frames from a decoder or a camera.
-// Usage: bench_clip INPUT [--repeat N] [--copy]   prints the fastest and the median CPU time per frame, in
-// microseconds.
+// --copy makes it copy each frame instead, as for frames from a decoder or a camera. --resize WxH area-averages
+// the frames first (as `lgmd detect --resize`), to time the core on real video at the paper's 99x72.
+// Usage: bench_clip INPUT [--repeat N] [--copy] [--resize WxH]   prints the fastest and the median CPU time per
+// frame, in microseconds.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -27,7 +28,7 @@ double cpu_seconds() {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: bench_clip INPUT [--repeat N] [--copy]   (N from 1 to 1000)\n");
+  std::fprintf(stderr, "usage: bench_clip INPUT [--repeat N] [--copy] [--resize WxH]   (N from 1 to 1000)\n");
   return 2;
 }
 
@@ -37,8 +38,11 @@ int main(int argc, char** argv) {
   const char* input = nullptr;
   int repeat = 5;
   lgmd::FrameLifetime lifetime = lgmd::FrameLifetime::until_next_step;
+  const char* resize = nullptr;
   for (int a = 1; a < argc; ++a) {
-    if (std::strcmp(argv[a], "--copy") == 0) {
+    if (std::strcmp(argv[a], "--resize") == 0 && a + 1 < argc) {
+      resize = argv[++a];
+    } else if (std::strcmp(argv[a], "--copy") == 0) {
       lifetime = lgmd::FrameLifetime::until_return;
     } else if (std::strcmp(argv[a], "--repeat") == 0 && a + 1 < argc) {
       char* end = nullptr;
@@ -53,7 +57,11 @@ int main(int argc, char** argv) {
   }
   if (input == nullptr) return usage();
   try {
-    std::unique_ptr<lgmd::io::FrameSource> source = lgmd::io::open_source(input, lgmd::io::OpenOptions{});
+    lgmd::io::OpenOptions options;
+    if (resize != nullptr) {
+      options.resize = lgmd::io::parse_size(resize);
+    }
+    std::unique_ptr<lgmd::io::FrameSource> source = lgmd::io::open_source(input, options);
     const lgmd::Size size = source->info().size;
     const std::size_t bytes = static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height);
     std::vector<std::uint8_t> frames;

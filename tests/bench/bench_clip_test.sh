@@ -25,6 +25,8 @@ for mode in "read in place|" "copied|--copy"; do
   got=$(sed -E 's/.*checksum ([^)]*)\).*/\1/' <<<"$out")
   [[ "$got" == "$want" ]] || { echo "checksum $got, lgmd detect's K sum $want"; exit 1; }
 done
+# --resize area-averages the frames first (through the OpenCV plugin, as lgmd detect --resize does).
+"$bench" "$clip" --repeat 1 --resize 8x6 | grep -Eq '^core alone, 4 frames of 8x6 in memory \(read in place\)'
 
 expect_fail() {  # expect_fail CODE ARGS...: exit CODE and one line on stderr
   local code=$1 rc=0
@@ -35,6 +37,7 @@ expect_fail() {  # expect_fail CODE ARGS...: exit CODE and one line on stderr
 expect_fail 2
 expect_fail 2 "$clip" --repeat 0
 expect_fail 2 "$clip" --repeat x
+expect_fail 1 "$clip" --resize 0x6
 expect_fail 1 "$dir/missing.y4m"
 head -c 100 "$clip" >"$dir/short.y4m"
 expect_fail 1 "$dir/short.y4m"
