@@ -24,6 +24,7 @@
 
 #define LGMD_AVX512 __attribute__((target("arch=x86-64-v4")))
 #define LGMD_AVX512_INLINE inline __attribute__((target("arch=x86-64-v4"), always_inline))
+#define LGMD_AVX512_LAMBDA __attribute__((target("arch=x86-64-v4"), always_inline))
 
 namespace lgmd::detail::avx512 {
 namespace {
@@ -292,6 +293,54 @@ LGMD_AVX512 double kept_sum(const float* p, ptrdiff_t cells, float inv_omega, fl
   alignas(64) double lanes[8];
   _mm512_store_pd(lanes, acc);
   return ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
+}
+
+LGMD_AVX512 std::int64_t kept_sum_fixed(const float* p, ptrdiff_t cells, float inv_omega, float t_de, int flush_every) {
+  const __m512 inv = _mm512_set1_ps(inv_omega);
+  const __m512 t = _mm512_set1_ps(t_de);
+  // Kept G are integers below 2^29 here; a group of 64 cells adds at most four per lane, so the 32-bit lanes take
+  // `flush_every` groups before they are added into the 64-bit sums.
+  __m512i lanes = _mm512_setzero_si512();
+  __m512i low = _mm512_setzero_si512();
+  __m512i high = _mm512_setzero_si512();
+  int groups = 0;
+  const auto flush = [&]() LGMD_AVX512_LAMBDA {
+    low = _mm512_add_epi64(low, _mm512_cvtepi32_epi64(_mm512_castsi512_si256(lanes)));
+    high = _mm512_add_epi64(high, _mm512_cvtepi32_epi64(_mm512_extracti64x4_epi64(lanes, 1)));
+    lanes = _mm512_setzero_si512();
+    groups = 0;
+  };
+  ptrdiff_t i = 0;
+  for (; i + 64 <= cells; i += 64) {
+    const __m512 g0 = _mm512_mul_ps(_mm512_loadu_ps(p + i), inv);
+    const __m512 g1 = _mm512_mul_ps(_mm512_loadu_ps(p + i + 16), inv);
+    const __m512 g2 = _mm512_mul_ps(_mm512_loadu_ps(p + i + 32), inv);
+    const __m512 g3 = _mm512_mul_ps(_mm512_loadu_ps(p + i + 48), inv);
+    const __mmask16 k0 = _mm512_cmp_ps_mask(g0, t, _CMP_GE_OQ);
+    const __mmask16 k1 = _mm512_cmp_ps_mask(g1, t, _CMP_GE_OQ);
+    const __mmask16 k2 = _mm512_cmp_ps_mask(g2, t, _CMP_GE_OQ);
+    const __mmask16 k3 = _mm512_cmp_ps_mask(g3, t, _CMP_GE_OQ);
+    if ((k0 | k1 | k2 | k3) == 0) {
+      continue;  // the common case: few cells pass T_de
+    }
+    lanes = _mm512_add_epi32(
+        lanes, _mm512_add_epi32(_mm512_add_epi32(_mm512_maskz_cvtps_epi32(k0, g0), _mm512_maskz_cvtps_epi32(k1, g1)),
+                                _mm512_add_epi32(_mm512_maskz_cvtps_epi32(k2, g2), _mm512_maskz_cvtps_epi32(k3, g3))));
+    if (++groups == flush_every) {
+      flush();
+    }
+  }
+  for (; i < cells; i += 16) {
+    const ptrdiff_t left = cells - i;
+    const auto in = static_cast<__mmask16>(left >= 16 ? 0xffffU : (1U << left) - 1U);
+    const __m512 g = _mm512_mul_ps(_mm512_maskz_loadu_ps(in, p + i), inv);
+    lanes = _mm512_add_epi32(lanes, _mm512_maskz_cvtps_epi32(_mm512_mask_cmp_ps_mask(in, g, t, _CMP_GE_OQ), g));
+    if (++groups == flush_every) {
+      flush();
+    }
+  }
+  flush();
+  return _mm512_reduce_add_epi64(_mm512_add_epi64(low, high));
 }
 
 }  // namespace lgmd::detail::avx512

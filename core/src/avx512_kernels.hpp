@@ -38,5 +38,11 @@ void products_rows4(const float* s, float* product, const std::uint32_t* column_
 /// uses it only where every order gives the same bits (fast_pass2).
 double kept_sum(const float* p, std::ptrdiff_t cells, float inv_omega, float t_de);
 
+/// kept_sum in fixed point: the cells' G = p[i] * inv_omega (rounded, as in kept_sum) that are >= t_de, as
+/// integers. The caller scales inv_omega and t_de by 2^s so that every kept G is an integer below 2^29 (G >= T_de
+/// makes G a multiple of ulp(T_de) = 2^-s); groups of 64 cells add into 32-bit lanes, which go to 64-bit sums
+/// every `flush_every` groups (so at most 2^31 - 1 / (4 * largest G)). Returns the exact sum.
+std::int64_t kept_sum_fixed(const float* p, std::ptrdiff_t cells, float inv_omega, float t_de, int flush_every);
+
 }  // namespace lgmd::detail::avx512
 #endif

@@ -244,6 +244,20 @@ TEST(FastPath, StridedYuyvViewsMatchReference) {
   }
 }
 
+// K summed in fixed point (the AVX-512 version, where every kept G / ulp(T_de) is an integer below 2^29) and in
+// double (elsewhere, and where the largest G is 64 T_de or more, or T_de is tiny): the same bits as the reference's
+// in-order sum for thresholds from far below to far above the G of these frames.
+TEST(FastPath, KIsExactAcrossThresholds) {
+  const Size size{99, 72};
+  for (const double t_de : {1e-35, 1e-6, 0.75, 7.0, 37.3, 250.0, 500.0, 1999.0, 1e6}) {
+    SCOPED_TRACE(testing::Message() << "T_de " << t_de);
+    Params params;
+    params.T_de = t_de;
+    expect_same(size, noise(size, 4, 45), params, 1000);
+    expect_same(size, looming(size, 6, 46), params, 1000);
+  }
+}
+
 // Frames the caller keeps (FrameLifetime::until_next_step) are read in place as L_{f-1}; the records must not
 // change, whether every frame is kept, or kept and copied frames alternate (L_{f-1} then moves between the
 // caller's frame and the detector's plane), at sizes whose rows the loops cannot run as one.
