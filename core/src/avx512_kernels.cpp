@@ -68,11 +68,11 @@ LGMD_AVX512_INLINE __m512 summation16(__m512 near_far, __m512 diag_corner, __m51
   const __m512 inh8 = _mm512_fmadd_ps(knight, k.knight8, _mm512_fmadd_ps(diag_corner, k.corner8, near_far));
   const __mmask16 same_sign = _mm512_cmp_ps_mask(_mm512_mul_ps(e, inh8), _mm512_setzero_ps(), _CMP_GT_OQ);
   if constexpr (rule == SRule::literal) {
-    return _mm512_mask_sub_ps(e, same_sign, e, _mm512_mul_ps(k.w_i_8, inh8));
+    return _mm512_mask3_fnmadd_ps(k.w_i_8, inh8, e, same_sign);  // E - W_I I, rounded once, where the signs agree
   } else {
     // max(|E| - W_I |I|, 0) with max(x, 0) = x > 0 ? x : 0, as std::max(0.0f, x); then E's sign.
-    const __m512 magnitude = _mm512_max_ps(_mm512_sub_ps(_mm512_abs_ps(e), _mm512_mul_ps(k.w_i_8, _mm512_abs_ps(inh8))),
-                                           _mm512_setzero_ps());
+    const __m512 magnitude =
+        _mm512_max_ps(_mm512_fnmadd_ps(k.w_i_8, _mm512_abs_ps(inh8), _mm512_abs_ps(e)), _mm512_setzero_ps());
     const __m512 signed_magnitude = _mm512_or_ps(magnitude, _mm512_and_ps(e, _mm512_set1_ps(-0.0f)));
     return _mm512_mask_mov_ps(e, same_sign, signed_magnitude);
   }

@@ -80,20 +80,31 @@ LGMD_ALWAYS_INLINE std::uint32_t difference(const std::uint8_t* __restrict now, 
   return sum;
 }
 
-// S_f from E_f and I_f: where E * I <= 0, S = E; elsewhere the rule's value. Selected with a bit mask rather than
-// ?: so that loops have no branch to if-convert.
-template <SRule rule>
+// S_f from E_f and I_f: where E * I <= 0, S = E; elsewhere the rule's value, with one fused multiply-subtract
+// (hardware where kFma, else fused_multiply_subtract: the same bits). Selected with a bit mask rather than ?: so
+// that loops have no branch to if-convert.
+// a - b * c, rounded once.
+template <bool kFma>
+LGMD_ALWAYS_INLINE float minus_product(float a, float b, float c) {
+  if constexpr (kFma) {
+    return __builtin_fmaf(-b, c, a);
+  } else {
+    return fused_multiply_subtract(a, b, c);
+  }
+}
+
+template <SRule rule, bool kFma>
 LGMD_ALWAYS_INLINE float summation_of(float e, float inh, float w_i) {
   const std::uint32_t same_sign = 0U - static_cast<std::uint32_t>(e * inh > 0.0f);
+  float changed;
   if constexpr (rule == SRule::literal) {
-    // E - 0 = E exactly (E is never -0), so subtracting the masked W_I * I is the select.
-    return e - std::bit_cast<float>(std::bit_cast<std::uint32_t>(w_i * inh) & same_sign);
+    changed = minus_product<kFma>(e, w_i, inh);
   } else {
     // E != 0 where the signs agree, so copysign gives sign(E) * max(0, |E| - W_I * |I|).
-    const float magnitude = std::copysign(std::max(0.0f, std::fabs(e) - w_i * std::fabs(inh)), e);
-    return std::bit_cast<float>((std::bit_cast<std::uint32_t>(magnitude) & same_sign) |
-                                (std::bit_cast<std::uint32_t>(e) & ~same_sign));
+    changed = std::copysign(std::max(0.0f, minus_product<kFma>(std::fabs(e), w_i, std::fabs(inh))), e);
   }
+  return std::bit_cast<float>((std::bit_cast<std::uint32_t>(changed) & same_sign) |
+                              (std::bit_cast<std::uint32_t>(e) & ~same_sign));
 }
 
 // I_f and S_f of R consecutive rows, `count` cells from each row's first (count may run past the row: the cells
@@ -103,7 +114,7 @@ LGMD_ALWAYS_INLINE float summation_of(float e, float inh, float w_i) {
 // of them, and every distance class is a sum of a few 16-bit values (|sum| <= 8 * 255), exact in any order.
 //
 // The loop works with 8 * I (eight_inhibition_of) and W_I / 8, which give the same S bit for bit: E * 8I has E * I's
-// sign, and (W_I / 8) * 8I rounds like W_I * I, since W_I / 8 is exact for W_I >= 2^-123. Below that it is not,
+// sign, and (W_I / 8) * 8I is W_I * I exactly, since W_I / 8 is exact for W_I >= 2^-123. Below that it is not,
 // but then |W_I * I| < 2^-113 (|I| < 2^10) is far below half an ulp of |E| >= 1, so both give S = E.
 // kFma: the instruction set has fused multiply-adds (eight_inhibition_of).
 template <SRule rule, int R, bool kFma>
@@ -133,7 +144,7 @@ LGMD_ALWAYS_INLINE void summation_rows(const std::int16_t* __restrict p, const s
       const auto knight = static_cast<std::int16_t>((far[k - 1] + far[k + 1]) + (near[k - 2] + near[k + 2]));
       const float inh8 = eight_inhibition_of<kFma>(static_cast<std::int16_t>(2 * near_sum + far_sum),
                                                    static_cast<std::int16_t>(2 * diag + corner), knight);
-      s[r * stride + x] = summation_of<rule>(static_cast<float>(e[r * stride + x]), inh8, w_i_8);
+      s[r * stride + x] = summation_of<rule, kFma>(static_cast<float>(e[r * stride + x]), inh8, w_i_8);
     }
   }
 }

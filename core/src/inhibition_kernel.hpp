@@ -1,7 +1,8 @@
 // The lateral-inhibition weights w_I of model.md step 3 (0.25 / distance, centre 0), and the float arithmetic of
-// one cell's I and Ce that the reference and the fast path share, so that both round alike.
+// one cell's I, S and Ce that the reference and the fast path share, so that both round alike.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 
 namespace lgmd::detail {
@@ -60,6 +61,24 @@ inline float eight_inhibition_of(std::int32_t near_far, std::int32_t diag_corner
   } else {
     return fused_multiply_add(kn, 8.0f * kWKnight, fused_multiply_add(dc, 8.0f * kWCorner, nf));
   }
+}
+
+/// fl(a - b * c), rounded once (a fused multiply-subtract), for any finite floats, where S needs it (E - W_I * I):
+/// the product is exact in double, the difference is rounded to odd (to nearest in double, then, if that was
+/// inexact and left an even last bit, moved one ulp towards the exact value, found with an error-free TwoSum), and
+/// rounding that to float gives the correctly rounded result (double has 29 bits more than the 2 it needs). How
+/// code without an FMA instruction gets the bits code with one gets from it.
+inline float fused_multiply_subtract(float a, float b, float c) {
+  const double x = static_cast<double>(a);
+  const double y = -(static_cast<double>(b) * static_cast<double>(c));  // exact: 48 bits
+  const double sum = x + y;
+  const double y_part = sum - x;
+  const double error = (x - (sum - y_part)) + (y - y_part);  // sum + error = x + y exactly
+  auto bits = std::bit_cast<std::uint64_t>(sum);
+  if (error != 0.0 && (bits & 1U) == 0) {
+    bits = (error > 0.0) == (sum > 0.0) ? bits + 1 : bits - 1;  // sum != 0 here: a zero sum is exact
+  }
+  return static_cast<float>(std::bit_cast<double>(bits));
 }
 
 /// Ce of one cell from the three row sums r(x) = (S(x-1) + S(x)) + S(x+1) above, at and below it:

@@ -60,9 +60,9 @@ void reference_summation(const float* e, const float* inh, float* s, std::size_t
     if (ek * ik <= 0.0f) {
       s[k] = ek;
     } else if (rule == SRule::literal) {
-      s[k] = ek - w_i * ik;
+      s[k] = fused_multiply_subtract(ek, w_i, ik);  // E - W_I * I, rounded once
     } else {
-      const float magnitude = std::max(0.0f, std::fabs(ek) - w_i * std::fabs(ik));
+      const float magnitude = std::max(0.0f, fused_multiply_subtract(std::fabs(ek), w_i, std::fabs(ik)));
       s[k] = ek > 0.0f ? magnitude : -magnitude;
     }
   }
