@@ -343,6 +343,40 @@ LGMD_AVX512 std::int64_t kept_sum_fixed(const float* p, ptrdiff_t cells, float i
   return _mm512_reduce_add_epi64(_mm512_add_epi64(low, high));
 }
 
+LGMD_AVX512 std::uint64_t difference_rows(const std::uint8_t* now, ptrdiff_t now_pitch, const std::uint8_t* before,
+                                          ptrdiff_t before_pitch, std::uint8_t* copy, std::int16_t* e, ptrdiff_t stride,
+                                          int rows, ptrdiff_t width) {
+  // 64 cells a step; a row's last step reads and writes only its cells (masked). The sum |E| stays in vector lanes
+  // over all rows.
+  const ptrdiff_t last = (width - 1) / 64 * 64;  // the last step's first cell
+  const __mmask64 in_row = ~__mmask64{0} >> (64 - (width - last));
+  __m512i sums = _mm512_setzero_si512();
+  for (int y = 0; y < rows; ++y) {
+    const std::uint8_t* a = now + y * now_pitch;
+    const std::uint8_t* b = before + y * before_pitch;
+    std::int16_t* out = e + y * stride;
+    std::uint8_t* kept = copy == nullptr ? nullptr : copy + y * stride;
+    for (ptrdiff_t x = 0; x <= last; x += 64) {
+      const __mmask64 cells = x == last ? in_row : ~__mmask64{0};
+      const __m512i va = _mm512_maskz_loadu_epi8(cells, a + x);
+      const __m512i vb = _mm512_maskz_loadu_epi8(cells, b + x);
+      if (kept != nullptr) {
+        _mm512_mask_storeu_epi8(kept + x, cells, va);
+      }
+      sums = _mm512_add_epi64(sums, _mm512_sad_epu8(va, vb));
+      const __m512i low = _mm512_sub_epi16(_mm512_cvtepu8_epi16(_mm512_castsi512_si256(va)),
+                                           _mm512_cvtepu8_epi16(_mm512_castsi512_si256(vb)));
+      const __m512i high = _mm512_sub_epi16(_mm512_cvtepu8_epi16(_mm512_extracti64x4_epi64(va, 1)),
+                                            _mm512_cvtepu8_epi16(_mm512_extracti64x4_epi64(vb, 1)));
+      _mm512_mask_storeu_epi16(out + x, static_cast<__mmask32>(cells), low);
+      _mm512_mask_storeu_epi16(out + x + 32, static_cast<__mmask32>(cells >> 32), high);
+    }
+    out[width] = 0;  // the padding after the row
+    out[width + 1] = 0;
+  }
+  return static_cast<std::uint64_t>(_mm512_reduce_add_epi64(sums));
+}
+
 }  // namespace lgmd::detail::avx512
 
 #endif

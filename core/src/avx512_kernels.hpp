@@ -44,5 +44,12 @@ double kept_sum(const float* p, std::ptrdiff_t cells, float inv_omega, float t_d
 /// every `flush_every` groups (so at most 2^31 - 1 / (4 * largest G)). Returns the exact sum.
 std::int64_t kept_sum_fixed(const float* p, std::ptrdiff_t cells, float inv_omega, float t_de, int flush_every);
 
+/// E = now - before of `rows` rows of `width` cells (rows now_pitch, before_pitch and stride apart), stored as
+/// 16-bit integers with the two padding cells after each row 0; copies the `now` rows to `copy` (rows stride apart)
+/// unless it is null. Reads and writes nothing past the rows. Returns sum |E|.
+std::uint64_t difference_rows(const std::uint8_t* now, std::ptrdiff_t now_pitch, const std::uint8_t* before,
+                              std::ptrdiff_t before_pitch, std::uint8_t* copy, std::int16_t* e, std::ptrdiff_t stride,
+                              int rows, std::ptrdiff_t width);
+
 }  // namespace lgmd::detail::avx512
 #endif

@@ -267,13 +267,19 @@ class Pass1 {
   }
 
   // Copies L_f's rows into the luma plane (unless the caller keeps the frame) and makes E_f = L_f - L_{f-1}
-  // (next frame's P_{f-1}) with sum |E_f|.
+  // (next frame's P_{f-1}) with sum |E_f|. A copied frame is copied first, a memcpy per row; with L_{f-1} in its
+  // plane too, E is then one run over the band. Else E is made row by row, from the frame itself where it is
+  // packed. The AVX-512 version makes it with difference_rows, which also copies narrow rows as it goes: there a
+  // memcpy call per row cost as much again, while for wide rows the memcpy and the one run were up to 6% faster.
   LGMD_MEMBER_INLINE void excitation(int y0, int rows) {
-    if (in_.copy != nullptr) {
+    constexpr int kNarrow = 256;
+    const bool packed = in_.frame.pixel_stride == 1;
+    const bool copy_as_it_goes = kAvx512 && packed && w_ <= kNarrow;
+    if (in_.copy != nullptr && !copy_as_it_goes) {
       for (int y = y0; y < y0 + rows; ++y) {
         const std::uint8_t* row = frame_row(y);
         std::uint8_t* out = in_.copy + plane_row(y);
-        if (in_.frame.pixel_stride == 1) {
+        if (packed) {
           std::memcpy(out, row, static_cast<std::size_t>(w_));
         } else {
           for (int x = 0; x < w_; ++x) {
@@ -288,12 +294,21 @@ class Pass1 {
         return;
       }
     }
-    // Row by row where a frame is the caller's, from the frame itself where it is packed.
-    for (int y = y0; y < y0 + rows; ++y) {
-      const std::uint8_t* now = in_.frame.pixel_stride == 1 ? frame_row(y) : in_.copy + plane_row(y);
-      const std::uint8_t* before = in_.previous.data + static_cast<ptrdiff_t>(y) * in_.previous.row_pitch;
-      std::int16_t* e = in_.e + plane_row(y);
-      sums_.abs_e += difference(now, before, e, w_);
+    const std::uint8_t* before = in_.previous.data + static_cast<ptrdiff_t>(y0) * in_.previous.row_pitch;
+#if defined(LGMD_AVX512_KERNELS)
+    if constexpr (kAvx512) {
+      if (packed) {
+        std::uint8_t* copy = in_.copy != nullptr && copy_as_it_goes ? in_.copy + plane_row(y0) : nullptr;
+        sums_.abs_e += avx512::difference_rows(frame_row(y0), in_.frame.row_pitch, before, in_.previous.row_pitch, copy,
+                                               in_.e + plane_row(y0), stride_, rows, w_);
+        return;
+      }
+    }
+#endif
+    for (int y = 0; y < rows; ++y) {
+      const std::uint8_t* now = packed ? frame_row(y0 + y) : in_.copy + plane_row(y0 + y);
+      std::int16_t* e = in_.e + plane_row(y0 + y);
+      sums_.abs_e += difference(now, before + static_cast<ptrdiff_t>(y) * in_.previous.row_pitch, e, w_);
       e[w_] = 0;  // the padding after the row
       e[w_ + 1] = 0;
     }

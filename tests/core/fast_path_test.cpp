@@ -278,6 +278,13 @@ TEST(FastPath, KeptFramesMatchReference) {
     expect_same(size, looming(size, 7, 42), Params{}, 3, 0.0f, kept_at_odd);
     expect_same(size, flashes(size, 9), Params{}, 4, 0.0f, kept_in_runs);
   }
+  // Rows that end on, just before and just after a 64-byte step (difference_rows' last step).
+  for (const int width : {62, 63, 64, 65, 127, 128, 129}) {
+    const Size size{width, 9};
+    expect_same(size, noise(size, 4, 47), Params{}, 2, 0.0f, always_kept);
+    expect_same(size, noise(size, 4, 48), Params{}, 2, 0.0f, kept_at_odd);
+    expect_same(size, noise(size, 4, 49), Params{}, 2);
+  }
   const Size full{640, 480};
   expect_same(full, looming(full, 4, 43), Params{}, 1000, 0.0f, kept_at_odd);
 }
