@@ -89,12 +89,12 @@ void BM_DetectorStep(benchmark::State& state) {
   const double cells = static_cast<double>(state.range(0)) * static_cast<double>(state.range(1));
   const auto iterations = static_cast<double>(state.iterations());
   state.counters["cells"] = cells;
-  // Work model of the fast path (docs/performance.md), per cell: 2.9 vector ALU instructions (loads and stores
+  // Work model of the fast path (docs/performance.md), per cell: 2.3 vector ALU instructions (loads and stores
   // excluded) in its AVX-512 kernels (counted in the disassembly of their loops, core/src/avx512_kernels.cpp: I and
-  // S 1.6, Ce and S * Ce 0.63, E 0.25, K 0.4 on noise), all on the two 512-bit vector ports; and 15 bytes of
+  // S 1.41, Ce and S * Ce 0.56, E 0.16, K about 0.2 on noise), all on the two 512-bit vector ports; and 15 bytes of
   // memory traffic (read L_f, L_{f-1} and the 16-bit P_{f-1}; write L_f's copy, the 16-bit E_f and S * Ce, and
   // read S * Ce back in pass 2).
-  state.counters["Gvec/s"] = benchmark::Counter(2.9 * cells * iterations / 1e9, benchmark::Counter::kIsRate);
+  state.counters["Gvec/s"] = benchmark::Counter(2.3 * cells * iterations / 1e9, benchmark::Counter::kIsRate);
   state.counters["GB/s"] = benchmark::Counter(15.0 * cells * iterations / 1e9, benchmark::Counter::kIsRate);
 }
 
