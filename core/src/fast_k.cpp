@@ -1,7 +1,7 @@
 // The reassociated K sum of the fast path. This file alone is compiled with -fassociative-math (core/CMakeLists.txt)
 // so that GCC may split the double sum into vector lanes: fast_pass2 uses the result only when every partial sum
 // of every order is exact, where reassociation cannot change a bit. On CPUs with AVX-512 the sum of a run is
-// avx512_kernels.cpp's, which skips the cells without a G >= T_de.
+// avx512_kernels.cpp's, which skips the cells without a G >= T_de, and adds in fixed point where that is exact.
 #include <algorithm>
 #include <bit>
 #include <cstddef>
@@ -82,11 +82,6 @@ inline __attribute__((always_inline)) void for_each_run(const FastLayout& layout
 }
 
 #if defined(LGMD_AVX512_KERNELS)
-// The AVX-512 sum in fixed point where it is exact: every kept G is a multiple of q = 2^(ilogb(T_de) - 23), so
-// G / q is an integer, and below 2^29 if the largest product of the ranges, times inv_omega, is below 2^29 q.
-// Scaling inv_omega and T_de by 1 / q (a power of two) scales every G and the test exactly, barring overflow and
-// underflow, which the bounds on the exponents rule out. Adding integers costs a conversion per 16 cells where
-// the double sum costs five instructions (avx512_kernels.cpp). Returns false where the conditions do not hold.
 // 2^n as a float and as a double, for |n| <= 126 (no libm call: this runs every frame).
 inline float float_power_of_two(int n) {
   return std::bit_cast<float>(static_cast<std::uint32_t>(n + 127) << 23);
@@ -94,6 +89,12 @@ inline float float_power_of_two(int n) {
 inline double double_power_of_two(int n) {
   return std::bit_cast<double>(static_cast<std::uint64_t>(n + 1023) << 52);
 }
+
+// The AVX-512 sum in fixed point where it is exact: every kept G is a multiple of q = 2^(ilogb(T_de) - 23), so
+// G / q is an integer, and below 2^29 if the largest product of the ranges, times inv_omega, is below 2^29 q.
+// Scaling inv_omega and T_de by 1 / q (a power of two) scales every G and the test exactly, barring overflow and
+// underflow, which the bounds on the exponents rule out. Adding integers costs a conversion per 16 cells where
+// the double sum costs five instructions (avx512_kernels.cpp). Returns false where the conditions do not hold.
 
 __attribute__((target("arch=x86-64-v4"))) bool k_fixed(const FastLayout& layout, const float* product,
                                                        const ProductRange* ranges, int count, float inv_omega,

@@ -80,10 +80,7 @@ LGMD_ALWAYS_INLINE std::uint32_t difference(const std::uint8_t* __restrict now, 
   return sum;
 }
 
-// S_f from E_f and I_f: where E * I <= 0, S = E; elsewhere the rule's value, with one fused multiply-subtract
-// (hardware where kFma, else fused_multiply_subtract: the same bits). Selected with a bit mask rather than ?: so
-// that loops have no branch to if-convert.
-// a - b * c, rounded once.
+// a - b * c, rounded once: the FMA instruction where kFma, else fused_multiply_subtract (the same bits).
 template <bool kFma>
 LGMD_ALWAYS_INLINE float minus_product(float a, float b, float c) {
   if constexpr (kFma) {
@@ -93,6 +90,8 @@ LGMD_ALWAYS_INLINE float minus_product(float a, float b, float c) {
   }
 }
 
+// S_f from E_f and I_f: where E * I <= 0, S = E; elsewhere the rule's value, with one fused multiply-subtract.
+// Selected with a bit mask rather than ?: so that loops have no branch to if-convert.
 template <SRule rule, bool kFma>
 LGMD_ALWAYS_INLINE float summation_of(float e, float inh, float w_i) {
   const std::uint32_t same_sign = 0U - static_cast<std::uint32_t>(e * inh > 0.0f);
