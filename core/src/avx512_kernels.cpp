@@ -7,7 +7,9 @@
 //  - products_rows4 addresses its six S rows from two pointers and the stride, where GCC keeps one pointer per
 //    row and spills them; the column mask is applied only where a row ends, and max |Ce| takes one vrangeps per
 //    two values (the larger magnitude, sign cleared) instead of two ANDs and a max.
-//  - kept_sum skips every 64 cells without a G >= T_de, where the vectorised loop converts and adds them all.
+//  - kept_sum skips every 64 cells without a G >= T_de, where the vectorised loop converts and adds them all;
+//    kept_sum_fixed walks the cells the same way and adds the kept G as integers where that is exact.
+//  - difference_rows makes E a row at a time with the row's last 64 cells under a mask.
 // Every function here carries target("arch=x86-64-v4") and is called only by the fast path's x86-64-v4 version
 // (or in a build for AVX-512 alone), so no AVX-512 instruction reaches a CPU without it.
 #include "avx512_kernels.hpp"
@@ -221,6 +223,34 @@ LGMD_AVX512_INLINE __m512d kept16(__m512 g, __mmask16 keep) {
                        _mm512_maskz_cvtps_pd(static_cast<__mmask8>(keep >> 8), high));
 }
 
+// The walk both K sums make: G = p[i] * inv_omega of 64 cells at a time, skipped when none is >= t_de (the common
+// case); `group(g, keep)` gets the four vectors of a group with a cell kept, `tail(g, keep)` the last cells 16 at
+// a time (the others 0 and not kept).
+template <class Group, class Tail>
+LGMD_AVX512_INLINE void for_each_kept_group(const float* p, ptrdiff_t cells, float inv_omega, float t_de, Group&& group,
+                                            Tail&& tail) {
+  const __m512 inv = _mm512_set1_ps(inv_omega);
+  const __m512 t = _mm512_set1_ps(t_de);
+  ptrdiff_t i = 0;
+  for (; i + 64 <= cells; i += 64) {
+    const __m512 g[4] = {_mm512_mul_ps(_mm512_loadu_ps(p + i), inv), _mm512_mul_ps(_mm512_loadu_ps(p + i + 16), inv),
+                         _mm512_mul_ps(_mm512_loadu_ps(p + i + 32), inv),
+                         _mm512_mul_ps(_mm512_loadu_ps(p + i + 48), inv)};
+    const __mmask16 keep[4] = {_mm512_cmp_ps_mask(g[0], t, _CMP_GE_OQ), _mm512_cmp_ps_mask(g[1], t, _CMP_GE_OQ),
+                               _mm512_cmp_ps_mask(g[2], t, _CMP_GE_OQ), _mm512_cmp_ps_mask(g[3], t, _CMP_GE_OQ)};
+    if ((keep[0] | keep[1] | keep[2] | keep[3]) == 0) {
+      continue;  // the common case: few cells pass T_de
+    }
+    group(g, keep);
+  }
+  for (; i < cells; i += 16) {
+    const ptrdiff_t left = cells - i;
+    const auto in = static_cast<__mmask16>(left >= 16 ? 0xffffU : (1U << left) - 1U);
+    const __m512 g = _mm512_mul_ps(_mm512_maskz_loadu_ps(in, p + i), inv);
+    tail(g, _mm512_mask_cmp_ps_mask(in, g, t, _CMP_GE_OQ));
+  }
+}
+
 }  // namespace
 
 LGMD_AVX512 void summation_rows4(const std::int16_t* p, const std::int16_t* e, float* s, ptrdiff_t count,
@@ -265,81 +295,45 @@ LGMD_AVX512 void products_rows4(const float* s, float* product, const std::uint3
 }
 
 LGMD_AVX512 double kept_sum(const float* p, ptrdiff_t cells, float inv_omega, float t_de) {
-  const __m512 inv = _mm512_set1_ps(inv_omega);
-  const __m512 t = _mm512_set1_ps(t_de);
   __m512d acc = _mm512_setzero_pd();
-  ptrdiff_t i = 0;
-  for (; i + 64 <= cells; i += 64) {
-    const __m512 g0 = _mm512_mul_ps(_mm512_loadu_ps(p + i), inv);
-    const __m512 g1 = _mm512_mul_ps(_mm512_loadu_ps(p + i + 16), inv);
-    const __m512 g2 = _mm512_mul_ps(_mm512_loadu_ps(p + i + 32), inv);
-    const __m512 g3 = _mm512_mul_ps(_mm512_loadu_ps(p + i + 48), inv);
-    const __mmask16 k0 = _mm512_cmp_ps_mask(g0, t, _CMP_GE_OQ);
-    const __mmask16 k1 = _mm512_cmp_ps_mask(g1, t, _CMP_GE_OQ);
-    const __mmask16 k2 = _mm512_cmp_ps_mask(g2, t, _CMP_GE_OQ);
-    const __mmask16 k3 = _mm512_cmp_ps_mask(g3, t, _CMP_GE_OQ);
-    if ((k0 | k1 | k2 | k3) == 0) {
-      continue;  // the common case: few cells pass T_de
-    }
-    acc = _mm512_add_pd(acc, _mm512_add_pd(_mm512_add_pd(kept16(g0, k0), kept16(g1, k1)),
-                                           _mm512_add_pd(kept16(g2, k2), kept16(g3, k3))));
-  }
-  for (; i < cells; i += 16) {
-    const ptrdiff_t left = cells - i;
-    const auto in = static_cast<__mmask16>(left >= 16 ? 0xffffU : (1U << left) - 1U);
-    const __m512 g = _mm512_mul_ps(_mm512_maskz_loadu_ps(in, p + i), inv);
-    acc = _mm512_add_pd(acc, kept16(g, _mm512_mask_cmp_ps_mask(in, g, t, _CMP_GE_OQ)));
-  }
+  for_each_kept_group(
+      p, cells, inv_omega, t_de,
+      [&](const __m512* g, const __mmask16* keep) LGMD_AVX512_LAMBDA {
+        acc = _mm512_add_pd(acc, _mm512_add_pd(_mm512_add_pd(kept16(g[0], keep[0]), kept16(g[1], keep[1])),
+                                               _mm512_add_pd(kept16(g[2], keep[2]), kept16(g[3], keep[3]))));
+      },
+      [&](__m512 g, __mmask16 keep) LGMD_AVX512_LAMBDA { acc = _mm512_add_pd(acc, kept16(g, keep)); });
   alignas(64) double lanes[8];
   _mm512_store_pd(lanes, acc);
   return ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
 }
 
 LGMD_AVX512 std::int64_t kept_sum_fixed(const float* p, ptrdiff_t cells, float inv_omega, float t_de, int flush_every) {
-  const __m512 inv = _mm512_set1_ps(inv_omega);
-  const __m512 t = _mm512_set1_ps(t_de);
   // Kept G are integers below 2^29 here; a group of 64 cells adds at most four per lane, so the 32-bit lanes take
   // `flush_every` groups before they are added into the 64-bit sums.
   __m512i lanes = _mm512_setzero_si512();
   __m512i low = _mm512_setzero_si512();
   __m512i high = _mm512_setzero_si512();
   int groups = 0;
-  const auto flush = [&]() LGMD_AVX512_LAMBDA {
-    low = _mm512_add_epi64(low, _mm512_cvtepi32_epi64(_mm512_castsi512_si256(lanes)));
-    high = _mm512_add_epi64(high, _mm512_cvtepi32_epi64(_mm512_extracti64x4_epi64(lanes, 1)));
-    lanes = _mm512_setzero_si512();
-    groups = 0;
+  const auto add = [&](__m512i kept) LGMD_AVX512_LAMBDA {
+    lanes = _mm512_add_epi32(lanes, kept);
+    if (++groups == flush_every) {
+      low = _mm512_add_epi64(low, _mm512_cvtepi32_epi64(_mm512_castsi512_si256(lanes)));
+      high = _mm512_add_epi64(high, _mm512_cvtepi32_epi64(_mm512_extracti64x4_epi64(lanes, 1)));
+      lanes = _mm512_setzero_si512();
+      groups = 0;
+    }
   };
-  ptrdiff_t i = 0;
-  for (; i + 64 <= cells; i += 64) {
-    const __m512 g0 = _mm512_mul_ps(_mm512_loadu_ps(p + i), inv);
-    const __m512 g1 = _mm512_mul_ps(_mm512_loadu_ps(p + i + 16), inv);
-    const __m512 g2 = _mm512_mul_ps(_mm512_loadu_ps(p + i + 32), inv);
-    const __m512 g3 = _mm512_mul_ps(_mm512_loadu_ps(p + i + 48), inv);
-    const __mmask16 k0 = _mm512_cmp_ps_mask(g0, t, _CMP_GE_OQ);
-    const __mmask16 k1 = _mm512_cmp_ps_mask(g1, t, _CMP_GE_OQ);
-    const __mmask16 k2 = _mm512_cmp_ps_mask(g2, t, _CMP_GE_OQ);
-    const __mmask16 k3 = _mm512_cmp_ps_mask(g3, t, _CMP_GE_OQ);
-    if ((k0 | k1 | k2 | k3) == 0) {
-      continue;  // the common case: few cells pass T_de
-    }
-    lanes = _mm512_add_epi32(
-        lanes, _mm512_add_epi32(_mm512_add_epi32(_mm512_maskz_cvtps_epi32(k0, g0), _mm512_maskz_cvtps_epi32(k1, g1)),
-                                _mm512_add_epi32(_mm512_maskz_cvtps_epi32(k2, g2), _mm512_maskz_cvtps_epi32(k3, g3))));
-    if (++groups == flush_every) {
-      flush();
-    }
-  }
-  for (; i < cells; i += 16) {
-    const ptrdiff_t left = cells - i;
-    const auto in = static_cast<__mmask16>(left >= 16 ? 0xffffU : (1U << left) - 1U);
-    const __m512 g = _mm512_mul_ps(_mm512_maskz_loadu_ps(in, p + i), inv);
-    lanes = _mm512_add_epi32(lanes, _mm512_maskz_cvtps_epi32(_mm512_mask_cmp_ps_mask(in, g, t, _CMP_GE_OQ), g));
-    if (++groups == flush_every) {
-      flush();
-    }
-  }
-  flush();
+  for_each_kept_group(
+      p, cells, inv_omega, t_de,
+      [&](const __m512* g, const __mmask16* keep) LGMD_AVX512_LAMBDA {
+        add(_mm512_add_epi32(
+            _mm512_add_epi32(_mm512_maskz_cvtps_epi32(keep[0], g[0]), _mm512_maskz_cvtps_epi32(keep[1], g[1])),
+            _mm512_add_epi32(_mm512_maskz_cvtps_epi32(keep[2], g[2]), _mm512_maskz_cvtps_epi32(keep[3], g[3]))));
+      },
+      [&](__m512 g, __mmask16 keep) LGMD_AVX512_LAMBDA { add(_mm512_maskz_cvtps_epi32(keep, g)); });
+  low = _mm512_add_epi64(low, _mm512_cvtepi32_epi64(_mm512_castsi512_si256(lanes)));
+  high = _mm512_add_epi64(high, _mm512_cvtepi32_epi64(_mm512_extracti64x4_epi64(lanes, 1)));
   return _mm512_reduce_add_epi64(_mm512_add_epi64(low, high));
 }
 
