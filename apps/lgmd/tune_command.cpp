@@ -164,7 +164,8 @@ void run_flights(const TuneOptions& o) {
   nlohmann::json candidates = nlohmann::json::array();
   for (const tune::Candidate& c : r.search.history) {
     candidates.push_back(
-        {{"params", eval::params_json(c.params)}, {"metrics", flight_json(c.metrics)}, {"score", c.score}});
+        {{"params", eval::params_json(c.params)}, {"refused", c.refused}, {"metrics", flight_json(c.metrics)},
+         {"score", c.score}});
   }
   j["candidates"] = candidates;
   write_text((dir / "tune.json").string(), j.dump(1) + "\n");

@@ -161,6 +161,7 @@ json tune_json(const TuneResult& r, const TuneConfig& config, const ReportHeader
     candidates.push_back({{"params", eval::params_json(c.params)},
                           {"generation", c.generation},
                           {"restart", c.restart},
+                          {"refused", c.refused},
                           {"metrics", metrics_json(c.metrics)},
                           {"score", c.score}});
   }
@@ -265,7 +266,9 @@ std::string tune_markdown(const TuneResult& r, const TuneConfig& config, const R
 json candidates_plot_spec(const TuneResult& r, const std::vector<std::string>& outputs) {
   json points = json::array();
   for (const Candidate& c : r.final_search.history) {
-    points.push_back({opt(c.metrics.summary.false_alarm_rate), opt(c.metrics.summary.hit_rate)});
+    if (!c.refused) {
+      points.push_back({opt(c.metrics.summary.false_alarm_rate), opt(c.metrics.summary.hit_rate)});
+    }
   }
   const Candidate& best = r.final_search.history[r.final_search.best];
   return json{{"title", "Candidates of the final search (training clips)"},

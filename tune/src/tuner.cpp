@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "lgmd/tune/cmaes.hpp"
@@ -35,17 +36,30 @@ SearchResult search(const SearchSpace& space, const Objective& objective, const 
   const std::vector<double> start_unit = space.encode(start);
   auto record = [&](const std::vector<std::vector<double>>& points, int generation, int restart) {
     std::vector<Params> sets;
+    std::vector<Params> runnable;
+    std::vector<bool> refused;
     for (const std::vector<double>& x : points) {
       sets.push_back(space.decode(x));
+      refused.push_back(!validate(sets.back()));
+      if (!refused.back()) {
+        runnable.push_back(sets.back());
+      }
     }
-    const std::vector<Metrics> metrics = evaluate(sets);
+    const std::vector<Metrics> metrics = runnable.empty() ? std::vector<Metrics>{} : evaluate(runnable);
+    const std::size_t score_size = objective.terms.size() + 2;  // the terms, the margin, the penalty
     std::vector<std::size_t> indices;
+    std::size_t next_run = 0;
     for (std::size_t k = 0; k < points.size(); ++k) {
       Candidate c;
       c.params = sets[k];
       c.unit = points[k];
-      c.metrics = metrics[k];
-      c.score = full_score(objective, metrics[k], outside(points[k]));
+      c.refused = refused[k];
+      if (c.refused) {
+        c.score.assign(score_size, std::numeric_limits<double>::lowest());
+      } else {
+        c.metrics = metrics[next_run++];
+        c.score = full_score(objective, c.metrics, outside(points[k]));
+      }
       c.generation = generation;
       c.restart = restart;
       indices.push_back(result.history.size());
@@ -133,9 +147,11 @@ std::vector<SensitivityCurve> sensitivity(const SearchSpace& space, const Params
     for (const double v : values) {
       Params p = at;
       (void)set_param(p, dim.param, v);
-      sets.push_back(p);
+      if (validate(p)) {
+        sets.push_back(p);
+        curve.values.push_back(v);
+      }
     }
-    curve.values = values;
     curve.metrics = evaluate(sets);
     curves.push_back(std::move(curve));
   }

@@ -28,6 +28,9 @@ struct Candidate {
   std::vector<double> score;  ///< objective terms, then margin, then -boundary penalty
   int generation = -1;        ///< -1 for the start point
   int restart = 0;
+  /// The detector refuses this combination (a rule tying parameters together, e.g. n_sp at or above
+  /// 1 / (1 - spike_decay) with decision = leaky): not run, ranked below every set that ran.
+  bool refused = false;
 };
 
 struct SearchResult {
@@ -41,7 +44,8 @@ using Evaluator = std::function<std::vector<Metrics>(std::span<const Params>)>;
 
 /// CMA-ES from `start` (encoded into the space) for `budget` evaluations. Points outside the unit cube are
 /// evaluated at the nearest point inside it and ranked with the squared distance as the last tie-breaker
-/// (the tutorial's repair with penalty); integer and choice parameters are rounded. When the distribution's
+/// (the tutorial's repair with penalty); integer and choice parameters are rounded. A set that `validate` refuses
+/// is not evaluated and ranks last (Candidate::refused). When the distribution's
 /// largest standard deviation falls below 1e-3 (converged), it restarts from the best point with a doubled
 /// population (IPOP). Deterministic for a seed: the evaluator must be.
 SearchResult search(const SearchSpace& space, const Objective& objective, const Params& start,
@@ -58,7 +62,7 @@ struct SensitivityCurve {
 };
 
 /// For each dimension, `points` values spread over its range (every choice / integer if fewer), the rest
-/// of `at` unchanged.
+/// of `at` unchanged. Values that make a set `validate` refuses are left out of the curve.
 std::vector<SensitivityCurve> sensitivity(const SearchSpace& space, const Params& at, int points,
                                           const Evaluator& evaluate);
 
