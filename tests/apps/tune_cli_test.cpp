@@ -72,6 +72,20 @@ TEST(TuneCli, CrossValidationWithPlots) {
   EXPECT_EQ(j["scheme"], "leave-one-out");
   EXPECT_EQ(j["folds"].size(), 5u);
   EXPECT_EQ(j["pooled_test"]["tuned"]["clips"], 5);
+  // Every clip's own held-out outcome, which adds up to its fold's counts.
+  const std::string md = read_file(out + "/tune.md");
+  EXPECT_NE(md.find("## Every clip on its test fold"), std::string::npos);
+  for (const auto& fold : j["folds"]) {
+    ASSERT_EQ(fold["test_outcomes"].size(), 1u);
+    const auto& o = fold["test_outcomes"][0];
+    EXPECT_EQ(o["clip"], fold["test_clips"][0]);
+    EXPECT_EQ(o["tuned"]["outcome"] == "hit", fold["test_tuned"]["hits"] == 1) << o.dump();
+    EXPECT_EQ(o["tuned"]["outcome"] == "false alarm", fold["test_tuned"]["false_alarms"] == 1) << o.dump();
+    EXPECT_EQ(o["tuned"]["first_onset"].is_null(),
+              o["tuned"]["outcome"] == "miss" || o["tuned"]["outcome"] == "correct rejection")
+        << o.dump();
+    EXPECT_NE(md.find("| " + o["clip"].get<std::string>() + " | "), std::string::npos);
+  }
   EXPECT_NE(r.err.find("WARNING: test sets hold as few as"), std::string::npos) << r.err;
   for (const char* png : {"candidates.png", "lead_times.png", "sensitivity.png"}) {
     EXPECT_EQ(read_file(out + "/" + png).substr(1, 3), "PNG") << png;

@@ -71,6 +71,24 @@ std::string short_params(const TuneConfig& config, const Params& p) {
   return out;
 }
 
+// One clip's held-out result: its outcome, first onset and lead.
+json clip_outcome_json(const eval::ClipResult& c) {
+  return {{"outcome", eval::outcome(c)},
+          {"first_onset", c.first_collision >= 0 ? json(c.first_collision) : json(nullptr)},
+          {"lead_s", c.lead_s ? json(*c.lead_s) : json(nullptr)}};
+}
+
+std::string onset_text(const eval::ClipResult& c) {
+  if (c.first_collision < 0) {
+    return eval::outcome(c);
+  }
+  std::string when;
+  if (c.lead_s) {
+    when = *c.lead_s >= 0 ? ", " + fmt(*c.lead_s, 2) + " s before contact" : ", " + fmt(-*c.lead_s, 2) + " s after it";
+  }
+  return eval::outcome(c) + " (frame " + std::to_string(c.first_collision) + when + ")";
+}
+
 std::string names(const TuneResult& r, const std::vector<std::size_t>& idx) {
   std::string out;
   for (const std::size_t i : idx) {
@@ -142,7 +160,14 @@ json tune_json(const TuneResult& r, const TuneConfig& config, const ReportHeader
     for (const std::size_t i : f.split.test) {
       test.push_back(r.clips[i].name);
     }
+    json outcomes = json::array();
+    for (std::size_t k = 0; k < f.test_best_outcomes.size(); ++k) {
+      outcomes.push_back({{"clip", f.test_best_outcomes[k].result.clip.name},
+                          {"tuned", clip_outcome_json(f.test_best_outcomes[k].result)},
+                          {"baseline", clip_outcome_json(f.test_baseline_outcomes[k].result)}});
+    }
     folds.push_back({{"test_clips", test},
+                     {"test_outcomes", outcomes},
                      {"best", eval::params_json(f.search.history[f.search.best].params)},
                      {"restarts", f.search.restarts},
                      {"train_tuned", metrics_json(f.train_best)},
@@ -223,6 +248,15 @@ std::string tune_markdown(const TuneResult& r, const TuneConfig& config, const R
          << far(fr.train_best) << " | " << hit(fr.test_best) << " / " << far(fr.test_best) << " | "
          << hit(fr.test_baseline) << " / " << far(fr.test_baseline) << " | "
          << short_params(config, fr.search.history[fr.search.best].params) << " |\n";
+    }
+    md << "\n## Every clip on its test fold\n\n| clip | kind | fold | tuned | baseline |\n|---|---|---|---|---|\n";
+    for (std::size_t f = 0; f < r.folds.size(); ++f) {
+      const FoldResult& fr = r.folds[f];
+      for (std::size_t k = 0; k < fr.test_best_outcomes.size(); ++k) {
+        const eval::ClipResult& tuned = fr.test_best_outcomes[k].result;
+        md << "| " << tuned.clip.name << " | " << tuned.clip.kind << " | " << f + 1 << " | " << onset_text(tuned)
+           << " | " << onset_text(fr.test_baseline_outcomes[k].result) << " |\n";
+      }
     }
     md << "\n";
   } else {
