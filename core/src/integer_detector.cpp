@@ -3,6 +3,7 @@
 #include "lgmd/core/integer_detector.hpp"
 
 #include <bit>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <string_view>
@@ -12,6 +13,183 @@
 #include "dsp.hpp"
 #include "lgmd/core/decision.hpp"
 #include "lgmd/core/detector.hpp"
+
+#if LGMD_DSP_NATIVE
+// The two 3 x 3 passes' row loops in Thumb-2 assembly: GCC spills their running sums (docs/firmware.md). Each
+// kernel loads its state from a struct (the layouts below, checked by static_asserts), runs `steps` columns, two
+// steps per loop (the roles of the carried registers alternate, so no moves), and stores the state back. The portable
+// C++ (Ce9TwoRows, Ce9Row) is the specification: the same sums in the same order.
+extern "C" {
+// Pass 1, rows y and y + 1: for each column x + 1 (pointers at its word), the four S, both column sums, both boxes
+// at x, and top = max(top, box), bottom = min(bottom, box).
+struct LgmdCe9PairState {
+  const std::uint8_t* above;
+  const std::uint8_t* up;
+  const std::uint8_t* down;
+  const std::uint8_t* below;
+  std::int32_t steps;
+  std::int32_t pair_up;  // column sums x - 1 and x of row y
+  std::int32_t pair_down;
+  std::int32_t col_up;  // column sum x of row y
+  std::int32_t col_down;
+  std::int32_t top;
+  std::int32_t bottom;
+};
+void lgmd_m4_ce9_extremes_pair(LgmdCe9PairState* state);
+// Pass 2, one row: for each column x + 1, the column sum, the box at x and g = S(x) * box, added to sum where
+// g >= min_product (64-bit compare).
+struct LgmdKeptRowState {
+  const std::uint8_t* above;
+  const std::uint8_t* mid;
+  const std::uint8_t* below;
+  std::int32_t steps;
+  std::int32_t pair;
+  std::int32_t col;
+  std::int32_t s;  // S(x)
+  std::uint32_t min_lo;
+  std::int32_t min_hi;
+  std::uint32_t sum_lo;
+  std::int32_t sum_hi;
+};
+void lgmd_m4_kept_row(LgmdKeptRowState* state);
+}
+static_assert(offsetof(LgmdCe9PairState, bottom) == 40 && sizeof(LgmdCe9PairState) == 44);
+static_assert(offsetof(LgmdKeptRowState, min_lo) == 28 && offsetof(LgmdKeptRowState, sum_lo) == 36);
+
+asm(R"(
+  .pushsection .text.lgmd_m4_ce9_extremes_pair,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_ce9_extremes_pair
+  .hidden lgmd_m4_ce9_extremes_pair
+  .type lgmd_m4_ce9_extremes_pair, %function
+  .thumb_func
+@ r1-r4 above/up/down/below, r5 steps left, r6/r7 pair up/down, r10 top, r11 bottom; \cu/\cd the column sums at x,
+@ \x \y \z free. Leaves the column sums at x + 1 in \y (up) and \x (down); \cu, \cd and \z are free after.
+  .macro CE9STEP cu, cd, x, y, z, tag
+  ldr \x, [r2], #3
+  ldr \y, [r3], #3
+  asr \x, \x, #8
+  add \x, \x, \y, asr #8
+  ldr \y, [r1], #3
+  add \y, \x, \y, asr #8
+  ldr \z, [r4], #3
+  add \x, \x, \z, asr #8
+  add \z, r6, \y
+  add r6, \cu, \y
+  cmp \z, r10
+  bgt .Lce9_t1\tag
+.Lce9_b1\tag:
+  cmp \z, r11
+  blt .Lce9_m1\tag
+.Lce9_b2\tag:
+  add \z, r7, \x
+  add r7, \cd, \x
+  cmp \z, r10
+  bgt .Lce9_t2\tag
+.Lce9_b3\tag:
+  cmp \z, r11
+  blt .Lce9_m2\tag
+.Lce9_b4\tag:
+  .endm
+  .macro CE9FIX z, tag
+.Lce9_t1\tag:
+  mov r10, \z
+  b .Lce9_b1\tag
+.Lce9_m1\tag:
+  mov r11, \z
+  b .Lce9_b2\tag
+.Lce9_t2\tag:
+  mov r10, \z
+  b .Lce9_b3\tag
+.Lce9_m2\tag:
+  mov r11, \z
+  b .Lce9_b4\tag
+  .endm
+lgmd_m4_ce9_extremes_pair:
+  push {r0, r4-r11, lr}
+  ldm r0, {r1-r11}
+  cmp r5, #0
+  beq .Lce9_done
+  tst r5, #1
+  beq .Lce9_loop
+  mov lr, r8
+  mov r12, r9
+  add r5, r5, #1
+  b .Lce9_odd
+.Lce9_loop:
+  CE9STEP r8, r9, r12, lr, r0, a
+.Lce9_odd:
+  CE9STEP lr, r12, r9, r8, r0, b
+  subs r5, r5, #2
+  bne .Lce9_loop
+.Lce9_done:
+  ldr r0, [sp]
+  add r0, r0, #20
+  stm r0, {r6-r11}
+  pop {r0, r4-r11, pc}
+  CE9FIX r0, a
+  CE9FIX r0, b
+  .size lgmd_m4_ce9_extremes_pair, .-lgmd_m4_ce9_extremes_pair
+  .popsection
+
+  .pushsection .text.lgmd_m4_kept_row,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_kept_row
+  .hidden lgmd_m4_kept_row
+  .type lgmd_m4_kept_row, %function
+  .thumb_func
+@ r1-r3 above/mid/below, r4 steps left, r5 pair, r8/r9 min_product, r10/r11 sum; \col the column sum at x, \s S(x),
+@ \t0 \t1 \t2 free. Leaves S(x + 1) in \t0 and the column sum at x + 1 in \t1; \col, \s and \t2 are free after.
+  .macro KEPTSTEP col, s, t0, t1, t2, tag
+  ldr \t0, [r2], #3
+  ldr \t1, [r1], #3
+  asr \t0, \t0, #8
+  add \t1, \t0, \t1, asr #8
+  ldr \t2, [r3], #3
+  add \t1, \t1, \t2, asr #8
+  add \t2, r5, \t1
+  add r5, \col, \t1
+  smull \s, \t2, \s, \t2
+  cmp \s, r8
+  sbcs \col, \t2, r9
+  blt .Lkept_s\tag
+  adds r10, r10, \s
+  adc r11, r11, \t2
+.Lkept_s\tag:
+  .endm
+lgmd_m4_kept_row:
+  push {r0, r4-r11, lr}
+  ldm r0, {r1-r11}
+  cmp r4, #0
+  beq .Lkept_done
+  tst r4, #1
+  beq .Lkept_loop
+  mov lr, r6
+  mov r12, r7
+  add r4, r4, #1
+  b .Lkept_odd
+.Lkept_loop:
+  KEPTSTEP r6, r7, r12, lr, r0, a
+.Lkept_odd:
+  KEPTSTEP lr, r12, r7, r6, r0, b
+  subs r4, r4, #2
+  bne .Lkept_loop
+.Lkept_done:
+  ldr r0, [sp]
+  stm r0, {r1-r3}
+  str r5, [r0, #16]
+  str r6, [r0, #20]
+  str r7, [r0, #24]
+  strd r10, r11, [r0, #36]
+  pop {r0, r4-r11, pc}
+  .size lgmd_m4_kept_row, .-lgmd_m4_kept_row
+  .popsection
+)");
+#endif
 
 namespace lgmd {
 
@@ -268,6 +446,129 @@ class Ce9Row {
   std::int32_t centre_;
 };
 
+// Ce9Row for two rows at once, y (`up`) and y + 1 (`down`), from S rows y - 1 (`above`) to y + 2 (`below`): the two
+// middle rows' sum is shared by both column sums, so a column costs four loads for two cells. run(x0, x1, f) calls
+// f(S(x, y), 9 Ce(x, y), S(x, y + 1), 9 Ce(x, y + 1)).
+class Ce9TwoRows {
+ public:
+  Ce9TwoRows(const std::uint8_t* above, const std::uint8_t* up, const std::uint8_t* down, const std::uint8_t* below)
+      : above_(above), up_(up), down_(down), below_(below), s_up_(load_s24(up, 0)), s_down_(load_s24(down, 0)) {
+    const std::int32_t mid = s_up_ + s_down_;
+    col_up_ = mid + load_s24(above, 0);
+    col_down_ = mid + load_s24(below, 0);
+    pair_up_ = col_up_;
+    pair_down_ = col_down_;
+  }
+  template <typename F>
+  void run(int x0, int x1, F&& f) {
+    for (int x = x0; x < x1; ++x) {
+      const std::int32_t s_up = load_s24(up_, x + 1);
+      const std::int32_t s_down = load_s24(down_, x + 1);
+      const std::int32_t mid = s_up + s_down;
+      const std::int32_t col_up = mid + load_s24(above_, x + 1);
+      const std::int32_t col_down = mid + load_s24(below_, x + 1);
+      f(s_up_, pair_up_ + col_up, s_down_, pair_down_ + col_down);
+      pair_up_ = col_up_ + col_up;
+      pair_down_ = col_down_ + col_down;
+      col_up_ = col_up;
+      col_down_ = col_down;
+      s_up_ = s_up;
+      s_down_ = s_down;
+    }
+  }
+  template <typename F>
+  void last(F&& f) {
+    f(s_up_, pair_up_, s_down_, pair_down_);
+  }
+
+ private:
+  const std::uint8_t* above_;
+  const std::uint8_t* up_;
+  const std::uint8_t* down_;
+  const std::uint8_t* below_;
+  std::int32_t s_up_;
+  std::int32_t s_down_;
+  std::int32_t col_up_ = 0;
+  std::int32_t col_down_ = 0;
+  std::int32_t pair_up_ = 0;
+  std::int32_t pair_down_ = 0;
+};
+
+// max and min of 9 Ce over rows y (`up`) and y + 1 (`down`) into top and bottom.
+void ce9_extremes_two_rows(const std::uint8_t* above, const std::uint8_t* up, const std::uint8_t* down,
+                           const std::uint8_t* below, int w, std::int32_t& top, std::int32_t& bottom) {
+  const auto track = [&](std::int32_t ce9) {
+    top = ce9 > top ? ce9 : top;
+    bottom = ce9 < bottom ? ce9 : bottom;
+  };
+#if LGMD_DSP_NATIVE
+  const std::int32_t mid = load_s24(up, 0) + load_s24(down, 0);
+  LgmdCe9PairState st{above + 3, up + 3, down + 3, below + 3, w - 1, 0, 0, 0, 0, top, bottom};
+  st.col_up = mid + load_s24(above, 0);
+  st.col_down = mid + load_s24(below, 0);
+  st.pair_up = st.col_up;
+  st.pair_down = st.col_down;
+  lgmd_m4_ce9_extremes_pair(&st);
+  top = st.top;
+  bottom = st.bottom;
+  track(st.pair_up);
+  track(st.pair_down);
+#else
+  Ce9TwoRows walk(above, up, down, below);
+  const auto f = [&](std::int32_t, std::int32_t ce9_up, std::int32_t, std::int32_t ce9_down) {
+    track(ce9_up);
+    track(ce9_down);
+  };
+  walk.run(0, w - 1, f);
+  walk.last(f);
+#endif
+}
+
+// Adds the kept G of one row to side_sums: x < half, half <= x < right_from (the middle column of an odd width), the
+// rest.
+void kept_row(const std::uint8_t* above, const std::uint8_t* mid, const std::uint8_t* below, int w, int half,
+              int right_from, std::int64_t min_product, std::int64_t (&side_sums)[3]) {
+  const auto into = [min_product](std::int64_t& sum) {
+    return [&sum, min_product](std::int32_t s, std::int32_t ce9) {
+      const std::int64_t g = static_cast<std::int64_t>(s) * ce9;
+      sum += g >= min_product ? g : 0;
+    };
+  };
+#if LGMD_DSP_NATIVE
+  const std::int32_t s0 = load_s24(mid, 0);
+  const std::int32_t col0 = s0 + load_s24(above, 0) + load_s24(below, 0);
+  const auto min_bits = static_cast<std::uint64_t>(min_product);
+  LgmdKeptRowState st{above + 3,
+                      mid + 3,
+                      below + 3,
+                      0,
+                      col0,
+                      col0,
+                      s0,
+                      static_cast<std::uint32_t>(min_bits),
+                      static_cast<std::int32_t>(min_bits >> 32),
+                      0,
+                      0};
+  const int ends[3] = {half, right_from, w - 1};
+  for (int side = 0, x = 0; side < 3; x = ends[side++]) {
+    const auto sum_bits = static_cast<std::uint64_t>(side_sums[side]);
+    st.sum_lo = static_cast<std::uint32_t>(sum_bits);
+    st.sum_hi = static_cast<std::int32_t>(sum_bits >> 32);
+    st.steps = ends[side] - x;
+    lgmd_m4_kept_row(&st);
+    side_sums[side] =
+        static_cast<std::int64_t>((std::uint64_t{static_cast<std::uint32_t>(st.sum_hi)} << 32) | st.sum_lo);
+  }
+  into(side_sums[2])(st.s, st.pair);
+#else
+  Ce9Row walk(above, mid, below);
+  walk.run(0, half, into(side_sums[0]));
+  walk.run(half, right_from, into(side_sums[1]));
+  walk.run(right_from, w - 1, into(side_sums[2]));
+  walk.last(into(side_sums[2]));
+#endif
+}
+
 // Copies a frame's luma into a packed buffer.
 void copy_luma(const FrameView& frame, std::uint8_t* out) {
   const int w = frame.size.width;
@@ -509,14 +810,22 @@ Expected<Record> IntegerDetector::step(const FrameView& frame) {
     walk.run(0, w - 1, f);
     walk.last(f);
   };
+  // Rows y - 1 and y once S row y + 1 is formed.
+  const auto max_two_rows = [&](int y) {
+    ce9_extremes_two_rows(s_at(y - 2), s_at(y - 1), s_at(y), s_at(y + 1), w, top, bottom);
+  };
   for (int y = 0; y < h; ++y) {
     load_p_row(y + 2);
     s_row(frame, y);
-    if (y > 0) {
-      max_row(y - 1);
+    if (y % 2 == 0 && y > 0) {
+      max_two_rows(y - 1);
     }
   }
-  max_row(h - 1);
+  if (h % 2 == 0) {
+    max_two_rows(h - 1);
+  } else {
+    max_row(h - 1);
+  }
   const std::int32_t max_ce9 = top > -bottom ? top : -bottom;
 
   // omega = 0.01 + max|Ce| / C_w, Ce = Ce9 / (9 * 2^q). G >= T_de  <=>  S_q * Ce9_q >= T_de * omega * 9 * 4^q.
@@ -538,23 +847,11 @@ Expected<Record> IntegerDetector::step(const FrameView& frame) {
     s_needed = need < std::numeric_limits<std::int32_t>::max() ? static_cast<std::int32_t>(need)
                                                                : std::numeric_limits<std::int32_t>::max();
   }
+  const int right_from = middle >= 0 ? half + 1 : half;
   for (int y = 0; y < h; ++y) {
-    if (row_max_s_[y] < s_needed) {
-      continue;
+    if (row_max_s_[y] >= s_needed) {
+      kept_row(s_at(y - 1), s_at(y), s_at(y + 1), w, half, right_from, min_product, side_sums);
     }
-    Ce9Row walk(s_at(y - 1), s_at(y), s_at(y + 1));
-    const auto into = [min_product](std::int64_t& sum) {
-      return [&sum, min_product](std::int32_t s, std::int32_t ce9) {
-        const std::int64_t g = static_cast<std::int64_t>(s) * ce9;
-        sum += g >= min_product ? g : 0;
-      };
-    };
-    walk.run(0, half, into(side_sums[0]));
-    if (middle >= 0) {
-      walk.run(half, half + 1, into(side_sums[1]));
-    }
-    walk.run(middle >= 0 ? half + 1 : half, w - 1, into(side_sums[2]));
-    walk.last(into(side_sums[2]));
   }
   const std::int64_t product_sum = side_sums[0] + side_sums[1] + side_sums[2];
   // S is no longer needed: L_{f-1} moves to the L_{f-2} place in its buffer, and L_f becomes L_{f-1}.
