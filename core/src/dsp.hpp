@@ -1,8 +1,9 @@
-// The Cortex-M4 DSP instructions the integer path uses (ARMv7E-M: SADD16, SSUB16, UXTB16, SMLAxy, SMUAD, USADA8), each
-// as one inline function: the instruction itself where the compiler targets it (__ARM_FEATURE_SIMD32 /
-// __ARM_FEATURE_DSP, through <arm_acle.h>), otherwise a portable emulation of exactly its semantics. The detector calls
-// only these, so the host runs the emulation and the firmware the instruction, and both give the same bits
-// (tests/core/dsp_test.cpp checks the emulation by hand, script/firmware-test the firmware against the host).
+// The Cortex-M4 DSP instructions the integer path uses (ARMv7E-M: SADD16, SSUB16, UXTB16, PKHBT/PKHTB, SMLAxy, SMUAD,
+// USADA8), each as one inline function: the instruction itself where the compiler targets it (__ARM_FEATURE_SIMD32 /
+// __ARM_FEATURE_DSP, through <arm_acle.h> or inline assembly where it has no intrinsic), otherwise a portable emulation
+// of exactly its semantics. The detector calls only these, so the host runs the emulation and the firmware the
+// instruction, and both give the same bits (tests/core/dsp_test.cpp checks the emulation by hand, script/firmware-test
+// the firmware against the host).
 #pragma once
 
 #include <bit>
@@ -56,6 +57,39 @@ inline std::uint32_t uxtb16(std::uint32_t v) {
   return __uxtb16(v);
 #else
   return v & 0x00FF00FFU;
+#endif
+}
+
+/// UXTB16 with ROR #8: bytes 1 and 3 of v, zero-extended into the two 16-bit lanes.
+inline std::uint32_t uxtb16_ror8(std::uint32_t v) {
+#if LGMD_DSP_NATIVE
+  std::uint32_t r;
+  __asm__("uxtb16 %0, %1, ror #8" : "=r"(r) : "r"(v));
+  return r;
+#else
+  return (v >> 8) & 0x00FF00FFU;
+#endif
+}
+
+/// PKHBT with LSL #16: lane 0 of a, lane 0 of b as lane 1.
+inline std::uint32_t pkhbt16(std::uint32_t a, std::uint32_t b) {
+#if LGMD_DSP_NATIVE
+  std::uint32_t r;
+  __asm__("pkhbt %0, %1, %2, lsl #16" : "=r"(r) : "r"(a), "r"(b));
+  return r;
+#else
+  return (a & 0xFFFFU) | (b << 16);
+#endif
+}
+
+/// PKHTB with ASR #16: lane 1 of b as lane 0, lane 1 of a.
+inline std::uint32_t pkhtb16(std::uint32_t a, std::uint32_t b) {
+#if LGMD_DSP_NATIVE
+  std::uint32_t r;
+  __asm__("pkhtb %0, %1, %2, asr #16" : "=r"(r) : "r"(a), "r"(b));
+  return r;
+#else
+  return (a & 0xFFFF0000U) | (b >> 16);
 #endif
 }
 

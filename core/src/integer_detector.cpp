@@ -572,6 +572,11 @@ void kept_row(const std::uint8_t* above, const std::uint8_t* mid, const std::uin
 // Copies a frame's luma into a packed buffer.
 void copy_luma(const FrameView& frame, std::uint8_t* out) {
   const int w = frame.size.width;
+  if (frame.pixel_stride == 1 && frame.row_pitch == w) {
+    // One copy: memcpy moves words when both ends are aligned, which rows of an odd width are not.
+    std::memcpy(out, frame.data, cells_of(frame.size));
+    return;
+  }
   for (int y = 0; y < frame.size.height; ++y) {
     const std::uint8_t* in = frame.data + static_cast<std::ptrdiff_t>(y) * frame.row_pitch;
     std::uint8_t* row = out + static_cast<std::ptrdiff_t>(y) * w;
@@ -715,9 +720,9 @@ void IntegerDetector::load_p_row(int row) {
     const std::uint32_t b = dsp::load32(prev2 + x) & mask;
     abs_sum = dsp::usada8(a, b, abs_sum);
     const std::uint32_t even = dsp::ssub16(dsp::uxtb16(a), dsp::uxtb16(b));           // cells x, x + 2
-    const std::uint32_t odd = dsp::ssub16(dsp::uxtb16(a >> 8), dsp::uxtb16(b >> 8));  // cells x + 1, x + 3
-    dsp::store32(slot + x, (even & 0xFFFFU) | (odd << 16));
-    dsp::store32(slot + x + 2, (even >> 16) | (odd & 0xFFFF0000U));
+    const std::uint32_t odd = dsp::ssub16(dsp::uxtb16_ror8(a), dsp::uxtb16_ror8(b));  // cells x + 1, x + 3
+    dsp::store32(slot + x, dsp::pkhbt16(even, odd));
+    dsp::store32(slot + x + 2, dsp::pkhtb16(odd, even));
   };
   int x = 0;
   for (; x + 4 <= w; x += 4) {

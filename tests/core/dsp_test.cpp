@@ -30,6 +30,23 @@ TEST(Dsp, Uxtb16TakesBytesZeroAndTwo) {
   EXPECT_EQ(uxtb16(0xA1B2C3D4U >> 8), 0x00A100C3U);
 }
 
+TEST(Dsp, Uxtb16Ror8TakesBytesOneAndThree) {
+  EXPECT_EQ(uxtb16_ror8(0xA1B2C3D4U), 0x00A100C3U);
+  EXPECT_EQ(uxtb16_ror8(0x00FF00FFU), 0x00000000U);
+  EXPECT_EQ(uxtb16_ror8(0xFF00FF00U), 0x00FF00FFU);
+}
+
+TEST(Dsp, PackHalfwordsTakeTheNamedHalves) {
+  // PKHBT: bottom of a, bottom of b on top; PKHTB: top of a, top of b at the bottom.
+  EXPECT_EQ(pkhbt16(0x11112222U, 0x33334444U), 0x44442222U);
+  EXPECT_EQ(pkhtb16(0x11112222U, 0x33334444U), 0x11113333U);
+  // Signed lanes pass through unchanged: P's even and odd cells back in order.
+  const std::uint32_t even = pack16(-255, 7);  // cells 0, 2
+  const std::uint32_t odd = pack16(100, -1);   // cells 1, 3
+  EXPECT_EQ(pkhbt16(even, odd), pack16(-255, 100));
+  EXPECT_EQ(pkhtb16(odd, even), pack16(7, -1));
+}
+
 TEST(Dsp, MultiplyAccumulatesUseTheNamedHalves) {
   const std::uint32_t a = pack16(-3, 1000);
   const std::uint32_t b = pack16(-19195, -6919);
