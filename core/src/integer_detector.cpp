@@ -52,9 +52,20 @@ struct LgmdKeptRowState {
   std::int32_t sum_hi;
 };
 void lgmd_m4_kept_row(LgmdKeptRowState* state);
+// The inhibition of one row (h_row): the aligned pairs of v1 and v2 at i - 2 and i are carried from the step before.
+struct LgmdHRowState {
+  const std::int16_t* r0;  // P_{f-1} of the row, at cell 0 (index 2)
+  const std::int16_t* v1;
+  const std::int16_t* v2;
+  std::int32_t* h;
+  std::int32_t pairs;
+  std::uint32_t weights;  // kWeightPair
+};
+void lgmd_m4_h_row(const LgmdHRowState* state);
 }
 static_assert(offsetof(LgmdCe9PairState, bottom) == 40 && sizeof(LgmdCe9PairState) == 44);
 static_assert(offsetof(LgmdKeptRowState, min_lo) == 28 && offsetof(LgmdKeptRowState, sum_lo) == 36);
+static_assert(offsetof(LgmdHRowState, pairs) == 16 && offsetof(LgmdHRowState, weights) == 20);
 
 asm(R"(
   .pushsection .text.lgmd_m4_ce9_extremes_pair,"ax",%progbits
@@ -187,6 +198,81 @@ lgmd_m4_kept_row:
   strd r10, r11, [r0, #36]
   pop {r0, r4-r11, pc}
   .size lgmd_m4_kept_row, .-lgmd_m4_kept_row
+  .popsection
+
+  .pushsection .text.lgmd_m4_h_row,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_h_row
+  .hidden lgmd_m4_h_row
+  .type lgmd_m4_h_row, %function
+  .thumb_func
+@ r0 r0 (row of P), r1 v1, r2 v2 (each at pair i), r3 h, r4 pairs left, r5 weights; \a1 \b1 v1 at i - 2 and i,
+@ \a2 \b2 v2 at i - 2 and i; r6 r12 lr r11 free. Leaves v1 and v2 at i + 2 in \a1 and \a2, the pointers at i + 2.
+  .macro HSTEP a1, b1, a2, b2
+  ldr r6, [r1, #-2]
+  ldr r12, [r1, #2]
+  sadd16 r6, r6, r12
+  sadd16 r6, r6, r6
+  sadd16 r6, r6, \a2
+  ldr \a2, [r2, #4]!
+  sadd16 r6, r6, \a2
+  ldr lr, [r2, #-6]
+  ldr r12, [r2, #-2]
+  sadd16 lr, lr, r12
+  sadd16 lr, lr, \a1
+  ldr \a1, [r1, #4]!
+  sadd16 lr, lr, \a1
+  ldr r12, [r0, #-2]
+  ldr r11, [r0, #2]
+  sadd16 r12, r12, r11
+  sadd16 r12, r12, \b1
+  sadd16 r12, r12, r12
+  ldr r11, [r0, #-4]
+  sadd16 r12, r12, r11
+  ldr r11, [r0, #4]!
+  sadd16 r12, r12, r11
+  sadd16 r12, r12, \b2
+  sadd16 r12, r12, r6
+  sadd16 r12, r12, lr
+  lsl r11, r12, #16
+  smlabb r11, r6, r5, r11
+  smlabt r11, lr, r5, r11
+  bfc r12, #0, #16
+  smlatb r12, r6, r5, r12
+  smlatt r12, lr, r5, r12
+  strd r11, r12, [r3], #8
+  .endm
+lgmd_m4_h_row:
+  push {r4-r11, lr}
+  ldr r4, [r0, #16]
+  ldr r5, [r0, #20]
+  ldm r0, {r0-r3}
+  cmp r4, #0
+  beq .Lh_done
+  tst r4, #1
+  bne .Lh_odd_entry
+  ldr r7, [r1, #-4]
+  ldr r8, [r1]
+  ldr r9, [r2, #-4]
+  ldr r10, [r2]
+.Lh_loop:
+  HSTEP r7, r8, r9, r10
+.Lh_odd:
+  HSTEP r8, r7, r10, r9
+  subs r4, r4, #2
+  bne .Lh_loop
+.Lh_done:
+  pop {r4-r11, pc}
+.Lh_odd_entry:
+  ldr r8, [r1, #-4]
+  ldr r7, [r1]
+  ldr r10, [r2, #-4]
+  ldr r9, [r2]
+  add r4, r4, #1
+  b .Lh_odd
+  .size lgmd_m4_h_row, .-lgmd_m4_h_row
   .popsection
 )");
 #endif
@@ -377,6 +463,10 @@ inline std::uint32_t pair_at(const std::int16_t* row, int i) {
 // then per cell two SMLAxy. r0 is P_{f-1} at the row, v1 = P_{f-1}(y-1) + P_{f-1}(y+1), v2 = P_{f-1}(y-2) +
 // P_{f-1}(y+2), index 0 = cell -2; h gets the row's cells rounded up to an even count.
 void h_row(const std::int16_t* r0, const std::int16_t* v1, const std::int16_t* v2, std::int32_t* h, int w) {
+#if LGMD_DSP_NATIVE
+  const LgmdHRowState st{r0 + 2, v1 + 2, v2 + 2, h, (w + 1) / 2, kWeightPair};
+  lgmd_m4_h_row(&st);
+#else
   using dsp::sadd16;
   for (int x = 0; x < w; x += 2) {
     const int i = x + 2;
@@ -394,6 +484,7 @@ void h_row(const std::int16_t* r0, const std::int16_t* v1, const std::int16_t* v
     h[x + 1] =
         dsp::smlatt(knight, kWeightPair, dsp::smlatb(a2, kWeightPair, static_cast<std::int32_t>(y2 & 0xFFFF0000U)));
   }
+#endif
 }
 
 // S_f of one row from E = L_f - L_{f-1} and h, stored in 24 bits from the first cell to the last; returns a
