@@ -62,10 +62,22 @@ struct LgmdHRowState {
   std::uint32_t weights;  // kWeightPair
 };
 void lgmd_m4_h_row(const LgmdHRowState* state);
+// The vertical sums of one row: v1 = rm1 + rp1, v2 = rm2 + rp2, four cells (two LDRD) a step; all rows word aligned.
+struct LgmdVSumsState {
+  const std::int16_t* rm1;
+  const std::int16_t* rp1;
+  const std::int16_t* rm2;
+  const std::int16_t* rp2;
+  std::int16_t* v1;
+  std::int16_t* v2;
+  std::int32_t quads;
+};
+void lgmd_m4_vsums(const LgmdVSumsState* state);
 }
 static_assert(offsetof(LgmdCe9PairState, bottom) == 40 && sizeof(LgmdCe9PairState) == 44);
 static_assert(offsetof(LgmdKeptRowState, min_lo) == 28 && offsetof(LgmdKeptRowState, sum_lo) == 36);
 static_assert(offsetof(LgmdHRowState, pairs) == 16 && offsetof(LgmdHRowState, weights) == 20);
+static_assert(offsetof(LgmdVSumsState, quads) == 24);
 
 asm(R"(
   .pushsection .text.lgmd_m4_ce9_extremes_pair,"ax",%progbits
@@ -273,6 +285,38 @@ lgmd_m4_h_row:
   add r4, r4, #1
   b .Lh_odd
   .size lgmd_m4_h_row, .-lgmd_m4_h_row
+  .popsection
+
+  .pushsection .text.lgmd_m4_vsums,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_vsums
+  .hidden lgmd_m4_vsums
+  .type lgmd_m4_vsums, %function
+  .thumb_func
+lgmd_m4_vsums:
+  push {r4-r11, lr}
+  ldr lr, [r0, #24]
+  ldm r0, {r0-r5}
+  cmp lr, #0
+  beq .Lv_done
+.Lv_loop:
+  ldrd r6, r7, [r0], #8
+  ldrd r8, r9, [r1], #8
+  sadd16 r6, r6, r8
+  sadd16 r7, r7, r9
+  strd r6, r7, [r4], #8
+  ldrd r10, r11, [r2], #8
+  ldrd r8, r9, [r3], #8
+  sadd16 r10, r10, r8
+  sadd16 r11, r11, r9
+  strd r10, r11, [r5], #8
+  subs lr, lr, #1
+  bne .Lv_loop
+.Lv_done:
+  pop {r4-r11, pc}
+  .size lgmd_m4_vsums, .-lgmd_m4_vsums
   .popsection
 )");
 #endif
@@ -837,11 +881,16 @@ void IntegerDetector::s_row(const FrameView& frame, int row) {
   const std::int16_t* rp1 = ring + ring_slot(row + 1) * pitch;
   const std::int16_t* rp2 = ring + ring_slot(row + 2) * pitch;
   // The padding cells of every ring row are zero, so those of v1 and v2 stay as reset() left them: zero.
+#if LGMD_DSP_NATIVE
+  const LgmdVSumsState vs{rm1 + 2, rp1 + 2, rm2 + 2, rp2 + 2, v1 + 2, v2 + 2, (size_.width + 3) / 4};
+  lgmd_m4_vsums(&vs);
+#else
   const int end = 2 + (size_.width + 3) / 4 * 4;
   for (int i = 2; i < end; i += 2) {
     dsp::store32(v1 + i, dsp::sadd16(pair_at(rm1, i), pair_at(rp1, i)));
     dsp::store32(v2 + i, dsp::sadd16(pair_at(rm2, i), pair_at(rp2, i)));
   }
+#endif
   const int w = size_.width;
   h_row(ring + ring_slot(row) * pitch, v1, v2, h_, w);
   const std::ptrdiff_t base = static_cast<std::ptrdiff_t>(row) * w;
