@@ -73,6 +73,9 @@ struct LgmdVSumsState {
   std::int32_t quads;
 };
 void lgmd_m4_vsums(const LgmdVSumsState* state);
+// load_p_row's whole quads of cells: P into the ring slot (two STRD words a quad), returns their sum of |P| (USADA8).
+std::uint32_t lgmd_m4_p_quads(const std::uint8_t* prev, const std::uint8_t* prev2, std::int16_t* slot,
+                              std::int32_t quads);
 }
 static_assert(offsetof(LgmdCe9PairState, bottom) == 40 && sizeof(LgmdCe9PairState) == 44);
 static_assert(offsetof(LgmdKeptRowState, min_lo) == 28 && offsetof(LgmdKeptRowState, sum_lo) == 36);
@@ -317,6 +320,50 @@ lgmd_m4_vsums:
 .Lv_done:
   pop {r4-r11, pc}
   .size lgmd_m4_vsums, .-lgmd_m4_vsums
+  .popsection
+
+  .pushsection .text.lgmd_m4_p_quads,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_p_quads
+  .hidden lgmd_m4_p_quads
+  .type lgmd_m4_p_quads, %function
+  .thumb_func
+@ r0 L_{f-1}, r1 L_{f-2} (any alignment), r2 the slot (word aligned), r3 quads left, r12 the sum of |P|.
+  .macro PQUAD
+  ldr r4, [r0], #4
+  ldr r5, [r1], #4
+  usada8 r12, r4, r5, r12
+  uxtb16 r6, r4
+  uxtb16 r7, r5
+  ssub16 r6, r6, r7
+  uxtb16 r4, r4, ror #8
+  uxtb16 r5, r5, ror #8
+  ssub16 r4, r4, r5
+  pkhbt r7, r6, r4, lsl #16
+  pkhtb r8, r4, r6, asr #16
+  strd r7, r8, [r2], #8
+  .endm
+lgmd_m4_p_quads:
+  push {r4-r8, lr}
+  mov r12, #0
+  cmp r3, #0
+  beq .Lp_done
+  tst r3, #1
+  beq .Lp_loop
+  add r3, r3, #1
+  b .Lp_odd
+.Lp_loop:
+  PQUAD
+.Lp_odd:
+  PQUAD
+  subs r3, r3, #2
+  bne .Lp_loop
+.Lp_done:
+  mov r0, r12
+  pop {r4-r8, pc}
+  .size lgmd_m4_p_quads, .-lgmd_m4_p_quads
   .popsection
 )");
 #endif
@@ -860,9 +907,14 @@ void IntegerDetector::load_p_row(int row) {
     dsp::store32(slot + x + 2, dsp::pkhtb16(odd, even));
   };
   int x = 0;
+#if LGMD_DSP_NATIVE
+  abs_sum = lgmd_m4_p_quads(prev, prev2, slot, w / 4);
+  x = w / 4 * 4;
+#else
   for (; x + 4 <= w; x += 4) {
     quad(x, 0xFFFFFFFFU);
   }
+#endif
   if (x < w) {
     quad(x, (std::uint32_t{1} << (8 * (w - x))) - 1);
   }
