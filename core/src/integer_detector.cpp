@@ -74,6 +74,21 @@ struct LgmdVSumsState {
 };
 void lgmd_m4_vsums(const LgmdVSumsState* state);
 // load_p_row's whole quads of cells: P into the ring slot (two STRD words a quad), returns their sum of |P| (USADA8).
+// s_row_cells for the literal rule in 32 bits: S = E << q, less (h * mult + half) >> shift where E != 0 and E, h have
+// the same sign; returns the OR of S ^ (S >> 31) over the row.
+struct LgmdSRowState {
+  const std::uint8_t* in;
+  const std::uint8_t* prev;
+  const std::int32_t* h;
+  std::uint8_t* s;  // cell 0's word at byte 1
+  std::int32_t cells;
+  std::int32_t q;
+  std::int32_t mult;
+  std::int32_t half;
+  std::int32_t shift;
+  std::int32_t stride;
+};
+std::int32_t lgmd_m4_s_row_literal(const LgmdSRowState* state);
 std::uint32_t lgmd_m4_p_quads(const std::uint8_t* prev, const std::uint8_t* prev2, std::int16_t* slot,
                               std::int32_t quads);
 }
@@ -81,6 +96,7 @@ static_assert(offsetof(LgmdCe9PairState, bottom) == 40 && sizeof(LgmdCe9PairStat
 static_assert(offsetof(LgmdKeptRowState, min_lo) == 28 && offsetof(LgmdKeptRowState, sum_lo) == 36);
 static_assert(offsetof(LgmdHRowState, pairs) == 16 && offsetof(LgmdHRowState, weights) == 20);
 static_assert(offsetof(LgmdVSumsState, quads) == 24);
+static_assert(offsetof(LgmdSRowState, shift) == 32 && offsetof(LgmdSRowState, stride) == 36);
 
 asm(R"(
   .pushsection .text.lgmd_m4_ce9_extremes_pair,"ax",%progbits
@@ -364,6 +380,57 @@ lgmd_m4_p_quads:
   mov r0, r12
   pop {r4-r8, pc}
   .size lgmd_m4_p_quads, .-lgmd_m4_p_quads
+  .popsection
+
+  .pushsection .text.lgmd_m4_s_row_literal,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_s_row_literal
+  .hidden lgmd_m4_s_row_literal
+  .type lgmd_m4_s_row_literal, %function
+  .thumb_func
+@ r0 in, r1 prev, r2 h, r3 S, r4 cells left, r5 q, r6 mult, r7 half, r8 shift, r9 the OR, r10 stride.
+  .macro SCELL load_in, tag
+  \load_in
+  ldrb r12, [r1], #1
+  subs r11, r11, r12
+  ldr lr, [r2], #4
+  lsl r12, r11, r5
+  beq .Ls_st\tag
+  teq r11, lr
+  bmi .Ls_st\tag
+  mla lr, lr, r6, r7
+  asr lr, lr, r8
+  sub r12, r12, lr
+.Ls_st\tag:
+  str r12, [r3], #3
+  eor lr, r12, r12, asr #31
+  orr r9, r9, lr
+  .endm
+lgmd_m4_s_row_literal:
+  push {r4-r11, lr}
+  ldr r10, [r0, #36]
+  ldm r0, {r0-r8}
+  add r3, r3, #1
+  mov r9, #0
+  cmp r4, #0
+  beq .Ls_done
+  cmp r10, #1
+  bne .Ls_strided
+.Ls_packed:
+  SCELL "ldrb r11, [r0], #1", p
+  subs r4, r4, #1
+  bne .Ls_packed
+  b .Ls_done
+.Ls_strided:
+  SCELL "ldrb r11, [r0]; add r0, r0, r10", g
+  subs r4, r4, #1
+  bne .Ls_strided
+.Ls_done:
+  mov r0, r9
+  pop {r4-r11, pc}
+  .size lgmd_m4_s_row_literal, .-lgmd_m4_s_row_literal
   .popsection
 )");
 #endif
@@ -959,9 +1026,15 @@ void IntegerDetector::s_row(const FrameView& frame, int row) {
   if (wide_) {
     max_abs = rectified ? s_row_cells<std::int64_t, true>(h_, in, stride, prev, s, w, q_s_, rd)
                         : s_row_cells<std::int64_t, false>(h_, in, stride, prev, s, w, q_s_, rd);
+  } else if (rectified) {
+    max_abs = s_row_cells<std::int32_t, true>(h_, in, stride, prev, s, w, q_s_, rd);
   } else {
-    max_abs = rectified ? s_row_cells<std::int32_t, true>(h_, in, stride, prev, s, w, q_s_, rd)
-                        : s_row_cells<std::int32_t, false>(h_, in, stride, prev, s, w, q_s_, rd);
+#if LGMD_DSP_NATIVE
+    const LgmdSRowState st{in, prev, h_, s, w, q_s_, rd.mult, rd.half, rd.shift, static_cast<std::int32_t>(stride)};
+    max_abs = lgmd_m4_s_row_literal(&st) + 1;
+#else
+    max_abs = s_row_cells<std::int32_t, false>(h_, in, stride, prev, s, w, q_s_, rd);
+#endif
   }
   row_max_s_[row] = max_abs;
 }
