@@ -15,10 +15,11 @@
 #include "lgmd/core/detector.hpp"
 
 #if LGMD_DSP_NATIVE
-// The two 3 x 3 passes' row loops in Thumb-2 assembly: GCC spills their running sums (docs/firmware.md). Each
-// kernel loads its state from a struct (the layouts below, checked by static_asserts), runs `steps` columns, two
-// steps per loop (the roles of the carried registers alternate, so no moves), and stores the state back. The portable
-// C++ (Ce9TwoRows, Ce9Row) is the specification: the same sums in the same order.
+// The integer path's six hot row loops in Thumb-2 assembly (docs/firmware.md): GCC spills their running sums or
+// surrounds them with remainder code. Each kernel takes its state from a struct (the layouts below, checked by
+// static_asserts) or its arguments; those that carry values from column to column run two steps per loop, in which
+// the carried registers swap roles, so no moves. The portable C++ beside each call (Ce9TwoRows, Ce9Row, h_row,
+// s_row_cells, the P and vertical-sum loops) is the specification: the same integer sums.
 extern "C" {
 // Pass 1, rows y and y + 1: for each column x + 1 (pointers at its word), the four S, both column sums, both boxes
 // at x, and top = max(top, box), bottom = min(bottom, box).
@@ -73,7 +74,6 @@ struct LgmdVSumsState {
   std::int32_t quads;
 };
 void lgmd_m4_vsums(const LgmdVSumsState* state);
-// load_p_row's whole quads of cells: P into the ring slot (two STRD words a quad), returns their sum of |P| (USADA8).
 // s_row_cells for the literal rule in 32 bits: S = E << q, less (h * mult + half) >> shift where E != 0 and E, h have
 // the same sign; returns the OR of S ^ (S >> 31) over the row.
 struct LgmdSRowState {
@@ -89,6 +89,7 @@ struct LgmdSRowState {
   std::int32_t stride;
 };
 std::int32_t lgmd_m4_s_row_literal(const LgmdSRowState* state);
+// load_p_row's whole quads of cells: P into the ring slot (two STRD words a quad), returns their sum of |P| (USADA8).
 std::uint32_t lgmd_m4_p_quads(const std::uint8_t* prev, const std::uint8_t* prev2, std::int16_t* slot,
                               std::int32_t quads);
 }
@@ -241,6 +242,7 @@ lgmd_m4_kept_row:
   .thumb_func
 @ r0 r0 (row of P), r1 v1, r2 v2 (each at pair i), r3 h, r4 pairs left, r5 weights; \a1 \b1 v1 at i - 2 and i,
 @ \a2 \b2 v2 at i - 2 and i; r6 r12 lr r11 free. Leaves v1 and v2 at i + 2 in \a1 and \a2, the pointers at i + 2.
+@ As h_row: r6 = 2 diag + corner (A), lr = knight, r12 = Y; h = 2^16 Y - 19195 A - 6919 knight in each lane.
   .macro HSTEP a1, b1, a2, b2
   ldr r6, [r1, #-2]
   ldr r12, [r1, #2]
