@@ -153,19 +153,30 @@ asm(R"(
 lgmd_m4_ce9_extremes_pair:
   push {r0, r4-r11, lr}
   ldm r0, {r1-r11}
-  cmp r5, #0
-  beq .Lce9_done
-  tst r5, #1
-  beq .Lce9_loop
+@ Four steps a loop, entered as in lgmd_m4_kept_row.
+  ands r0, r5, #3
+  add r5, r5, #3
+  bic r5, r5, #3
+  beq .Lce9_entry0
+  cmp r0, #2
+  beq .Lce9_entry2
   mov lr, r8
   mov r12, r9
-  add r5, r5, #1
-  b .Lce9_odd
+  cmp r0, #1
+  beq .Lce9_entry3
+  b .Lce9_entry1
+.Lce9_entry0:
+  cmp r5, #0
+  beq .Lce9_done
 .Lce9_loop:
   CE9STEP r8, r9, r12, lr, r0, a
-.Lce9_odd:
+.Lce9_entry1:
   CE9STEP lr, r12, r9, r8, r0, b
-  subs r5, r5, #2
+.Lce9_entry2:
+  CE9STEP r8, r9, r12, lr, r0, c
+.Lce9_entry3:
+  CE9STEP lr, r12, r9, r8, r0, d
+  subs r5, r5, #4
   bne .Lce9_loop
 .Lce9_done:
   ldr r0, [sp]
@@ -174,6 +185,8 @@ lgmd_m4_ce9_extremes_pair:
   pop {r0, r4-r11, pc}
   CE9FIX r0, a
   CE9FIX r0, b
+  CE9FIX r0, c
+  CE9FIX r0, d
   .size lgmd_m4_ce9_extremes_pair, .-lgmd_m4_ce9_extremes_pair
   .popsection
 
@@ -207,19 +220,31 @@ lgmd_m4_ce9_extremes_pair:
 lgmd_m4_kept_row:
   push {r0, r4-r11, lr}
   ldm r0, {r1-r11}
-  cmp r4, #0
-  beq .Lkept_done
-  tst r4, #1
-  beq .Lkept_loop
+@ Four steps a loop: n steps enter the loop at step (4 - n % 4) % 4 with n rounded up to a multiple of 4; steps 1
+@ and 3 take the registers of the second role.
+  ands r0, r4, #3
+  add r4, r4, #3
+  bic r4, r4, #3
+  beq .Lkept_entry0
+  cmp r0, #2
+  beq .Lkept_entry2
   mov lr, r6
   mov r12, r7
-  add r4, r4, #1
-  b .Lkept_odd
+  cmp r0, #1
+  beq .Lkept_entry3
+  b .Lkept_entry1
+.Lkept_entry0:
+  cmp r4, #0
+  beq .Lkept_done
 .Lkept_loop:
   KEPTSTEP r6, r7, r12, lr, r0, a
-.Lkept_odd:
+.Lkept_entry1:
   KEPTSTEP lr, r12, r7, r6, r0, b
-  subs r4, r4, #2
+.Lkept_entry2:
+  KEPTSTEP r6, r7, r12, lr, r0, c
+.Lkept_entry3:
+  KEPTSTEP lr, r12, r7, r6, r0, d
+  subs r4, r4, #4
   bne .Lkept_loop
 .Lkept_done:
   ldr r0, [sp]
