@@ -17,8 +17,8 @@
 #if LGMD_DSP_NATIVE
 // The integer path's six hot row loops in Thumb-2 assembly (docs/firmware.md): GCC spills their running sums or
 // surrounds them with remainder code. Each kernel takes its state from a struct (the layouts below, checked by
-// static_asserts) or its arguments; those that carry values from column to column run two steps per loop, in which
-// the carried registers swap roles, so no moves. The portable C++ beside each call (Ce9TwoRows, Ce9Row, h_row,
+// static_asserts) or its arguments; those that carry values from column to column run two or four steps per loop, in
+// which the carried registers swap roles, so no moves. The portable C++ beside each call (Ce9TwoRows, Ce9Row, h_row,
 // s_row_cells, the P and vertical-sum loops) is the specification: the same integer sums.
 extern "C" {
 // Pass 1, rows y and y + 1: for each column x + 1 (pointers at its word), the four S, both column sums, both boxes
