@@ -435,25 +435,37 @@ lgmd_m4_p_quads:
   eor lr, r12, r12, asr #31
   orr r9, r9, lr
   .endm
+@ Four cells a loop while four are left, then one at a time.
+  .macro SCELLS load_in, tag
+  subs r4, r4, #4
+  blt .Ls_tail\tag
+.Ls_four\tag:
+  SCELL "\load_in", \tag\()0
+  SCELL "\load_in", \tag\()1
+  SCELL "\load_in", \tag\()2
+  SCELL "\load_in", \tag\()3
+  subs r4, r4, #4
+  bge .Ls_four\tag
+.Ls_tail\tag:
+  adds r4, r4, #4
+  beq .Ls_done
+.Ls_one\tag:
+  SCELL "\load_in", \tag\()4
+  subs r4, r4, #1
+  bne .Ls_one\tag
+  b .Ls_done
+  .endm
 lgmd_m4_s_row_literal:
   push {r4-r11, lr}
   ldr r10, [r0, #36]
   ldm r0, {r0-r8}
   add r3, r3, #1
   mov r9, #0
-  cmp r4, #0
-  beq .Ls_done
   cmp r10, #1
   bne .Ls_strided
-.Ls_packed:
-  SCELL "ldrb r11, [r0], #1", p
-  subs r4, r4, #1
-  bne .Ls_packed
-  b .Ls_done
+  SCELLS "ldrb r11, [r0], #1", p
 .Ls_strided:
-  SCELL "ldrb r11, [r0]; add r0, r0, r10", g
-  subs r4, r4, #1
-  bne .Ls_strided
+  SCELLS "ldrb r11, [r0]; add r0, r0, r10", g
 .Ls_done:
   mov r0, r9
   pop {r4-r11, pc}
