@@ -307,29 +307,41 @@ lgmd_m4_h_row:
   ldr r4, [r0, #16]
   ldr r5, [r0, #20]
   ldm r0, {r0-r3}
-  cmp r4, #0
-  beq .Lh_done
-  tst r4, #1
-  bne .Lh_odd_entry
-  ldr r7, [r1, #-4]
-  ldr r8, [r1]
-  ldr r9, [r2, #-4]
-  ldr r10, [r2]
-.Lh_loop:
-  HSTEP r7, r8, r9, r10
-.Lh_odd:
-  HSTEP r8, r7, r10, r9
-  subs r4, r4, #2
-  bne .Lh_loop
-.Lh_done:
-  pop {r4-r11, pc}
-.Lh_odd_entry:
+@ Four steps a loop, entered as in lgmd_m4_kept_row (steps 1 and 3 start from the other role's registers).
+  ands r6, r4, #3
+  add r4, r4, #3
+  bic r4, r4, #3
+  beq .Lh_entry0
+  cmp r6, #2
+  beq .Lh_entry0
   ldr r8, [r1, #-4]
   ldr r7, [r1]
   ldr r10, [r2, #-4]
   ldr r9, [r2]
-  add r4, r4, #1
-  b .Lh_odd
+  cmp r6, #1
+  beq .Lh_entry3
+  b .Lh_entry1
+.Lh_entry0:
+  cmp r4, #0
+  beq .Lh_done
+  ldr r7, [r1, #-4]
+  ldr r8, [r1]
+  ldr r9, [r2, #-4]
+  ldr r10, [r2]
+  cmp r6, #2
+  beq .Lh_entry2
+.Lh_loop:
+  HSTEP r7, r8, r9, r10
+.Lh_entry1:
+  HSTEP r8, r7, r10, r9
+.Lh_entry2:
+  HSTEP r7, r8, r9, r10
+.Lh_entry3:
+  HSTEP r8, r7, r10, r9
+  subs r4, r4, #4
+  bne .Lh_loop
+.Lh_done:
+  pop {r4-r11, pc}
   .size lgmd_m4_h_row, .-lgmd_m4_h_row
   .popsection
 
@@ -341,13 +353,7 @@ lgmd_m4_h_row:
   .hidden lgmd_m4_vsums
   .type lgmd_m4_vsums, %function
   .thumb_func
-lgmd_m4_vsums:
-  push {r4-r11, lr}
-  ldr lr, [r0, #24]
-  ldm r0, {r0-r5}
-  cmp lr, #0
-  beq .Lv_done
-.Lv_loop:
+  .macro VQUAD
   ldrd r6, r7, [r0], #8
   ldrd r8, r9, [r1], #8
   sadd16 r6, r6, r8
@@ -358,7 +364,23 @@ lgmd_m4_vsums:
   sadd16 r10, r10, r8
   sadd16 r11, r11, r9
   strd r10, r11, [r5], #8
-  subs lr, lr, #1
+  .endm
+lgmd_m4_vsums:
+  push {r4-r11, lr}
+  ldr lr, [r0, #24]
+  ldm r0, {r0-r5}
+@ Two quads a loop; an odd count enters at the second.
+  cmp lr, #0
+  beq .Lv_done
+  tst lr, #1
+  beq .Lv_loop
+  add lr, lr, #1
+  b .Lv_odd
+.Lv_loop:
+  VQUAD
+.Lv_odd:
+  VQUAD
+  subs lr, lr, #2
   bne .Lv_loop
 .Lv_done:
   pop {r4-r11, pc}
