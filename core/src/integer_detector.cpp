@@ -3,6 +3,7 @@
 #include "lgmd/core/integer_detector.hpp"
 
 #include <bit>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <string_view>
@@ -12,6 +13,488 @@
 #include "dsp.hpp"
 #include "lgmd/core/decision.hpp"
 #include "lgmd/core/detector.hpp"
+
+#if LGMD_DSP_NATIVE
+// The integer path's six hot row loops in Thumb-2 assembly (docs/firmware.md): GCC spills their running sums or
+// surrounds them with remainder code. Each kernel takes its state from a struct (the layouts below, checked by
+// static_asserts) or its arguments; those that carry values from column to column run two or four steps per loop, in
+// which the carried registers swap roles, so no moves. The portable C++ beside each call (Ce9TwoRows, Ce9Row, h_row,
+// s_row_cells, the P and vertical-sum loops) is the specification: the same integer sums.
+extern "C" {
+// Pass 1, rows y and y + 1: for each column x + 1 (pointers at its word), the four S, both column sums, both boxes
+// at x, and top = max(top, box), bottom = min(bottom, box).
+struct LgmdCe9PairState {
+  const std::uint8_t* above;
+  const std::uint8_t* up;
+  const std::uint8_t* down;
+  const std::uint8_t* below;
+  std::int32_t steps;
+  std::int32_t pair_up;  // column sums x - 1 and x of row y
+  std::int32_t pair_down;
+  std::int32_t col_up;  // column sum x of row y
+  std::int32_t col_down;
+  std::int32_t top;
+  std::int32_t bottom;
+};
+void lgmd_m4_ce9_extremes_pair(LgmdCe9PairState* state);
+// Pass 2, one row: for each column x + 1, the column sum, the box at x and g = S(x) * box, added to sum where
+// g >= min_product (64-bit compare).
+struct LgmdKeptRowState {
+  const std::uint8_t* above;
+  const std::uint8_t* mid;
+  const std::uint8_t* below;
+  std::int32_t steps;
+  std::int32_t pair;
+  std::int32_t col;
+  std::int32_t s;  // S(x)
+  std::uint32_t min_lo;
+  std::int32_t min_hi;
+  std::uint32_t sum_lo;
+  std::int32_t sum_hi;
+};
+void lgmd_m4_kept_row(LgmdKeptRowState* state);
+// The inhibition of one row (h_row): the aligned pairs of v1 and v2 at i - 2 and i are carried from the step before.
+struct LgmdHRowState {
+  const std::int16_t* r0;  // P_{f-1} of the row, at cell 0 (index 2)
+  const std::int16_t* v1;
+  const std::int16_t* v2;
+  std::int32_t* h;
+  std::int32_t pairs;
+  std::uint32_t weights;  // kWeightPair
+};
+void lgmd_m4_h_row(const LgmdHRowState* state);
+// The vertical sums of one row: v1 = rm1 + rp1, v2 = rm2 + rp2, four cells (two LDRD) a step; all rows word aligned.
+struct LgmdVSumsState {
+  const std::int16_t* rm1;
+  const std::int16_t* rp1;
+  const std::int16_t* rm2;
+  const std::int16_t* rp2;
+  std::int16_t* v1;
+  std::int16_t* v2;
+  std::int32_t quads;
+};
+void lgmd_m4_vsums(const LgmdVSumsState* state);
+// s_row_cells for the literal rule in 32 bits: S = E << q, less (h * mult + half) >> shift where E != 0 and E, h have
+// the same sign; returns the OR of S ^ (S >> 31) over the row.
+struct LgmdSRowState {
+  const std::uint8_t* in;
+  const std::uint8_t* prev;
+  const std::int32_t* h;
+  std::uint8_t* s;  // cell 0's word at byte 1
+  std::int32_t cells;
+  std::int32_t q;
+  std::int32_t mult;
+  std::int32_t half;
+  std::int32_t shift;
+  std::int32_t stride;
+};
+std::int32_t lgmd_m4_s_row_literal(const LgmdSRowState* state);
+// load_p_row's whole quads of cells: P into the ring slot (two STRD words a quad), returns their sum of |P| (USADA8).
+std::uint32_t lgmd_m4_p_quads(const std::uint8_t* prev, const std::uint8_t* prev2, std::int16_t* slot,
+                              std::int32_t quads);
+}
+static_assert(offsetof(LgmdCe9PairState, bottom) == 40 && sizeof(LgmdCe9PairState) == 44);
+static_assert(offsetof(LgmdKeptRowState, min_lo) == 28 && offsetof(LgmdKeptRowState, sum_lo) == 36);
+static_assert(offsetof(LgmdHRowState, pairs) == 16 && offsetof(LgmdHRowState, weights) == 20);
+static_assert(offsetof(LgmdVSumsState, quads) == 24);
+static_assert(offsetof(LgmdSRowState, shift) == 32 && offsetof(LgmdSRowState, stride) == 36);
+
+asm(R"(
+  .pushsection .text.lgmd_m4_ce9_extremes_pair,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_ce9_extremes_pair
+  .hidden lgmd_m4_ce9_extremes_pair
+  .type lgmd_m4_ce9_extremes_pair, %function
+  .thumb_func
+@ r1-r4 above/up/down/below, r5 steps left, r6/r7 pair up/down, r10 top, r11 bottom; \cu/\cd the column sums at x,
+@ \x \y \z free. Leaves the column sums at x + 1 in \y (up) and \x (down); \cu, \cd and \z are free after.
+  .macro CE9STEP cu, cd, x, y, z, tag
+  ldr \x, [r2], #3
+  ldr \y, [r3], #3
+  asr \x, \x, #8
+  add \x, \x, \y, asr #8
+  ldr \y, [r1], #3
+  add \y, \x, \y, asr #8
+  ldr \z, [r4], #3
+  add \x, \x, \z, asr #8
+  add \z, r6, \y
+  add r6, \cu, \y
+  cmp \z, r10
+  bgt .Lce9_t1\tag
+.Lce9_b1\tag:
+  cmp \z, r11
+  blt .Lce9_m1\tag
+.Lce9_b2\tag:
+  add \z, r7, \x
+  add r7, \cd, \x
+  cmp \z, r10
+  bgt .Lce9_t2\tag
+.Lce9_b3\tag:
+  cmp \z, r11
+  blt .Lce9_m2\tag
+.Lce9_b4\tag:
+  .endm
+  .macro CE9FIX z, tag
+.Lce9_t1\tag:
+  mov r10, \z
+  b .Lce9_b1\tag
+.Lce9_m1\tag:
+  mov r11, \z
+  b .Lce9_b2\tag
+.Lce9_t2\tag:
+  mov r10, \z
+  b .Lce9_b3\tag
+.Lce9_m2\tag:
+  mov r11, \z
+  b .Lce9_b4\tag
+  .endm
+lgmd_m4_ce9_extremes_pair:
+  push {r0, r4-r11, lr}
+  ldm r0, {r1-r11}
+@ Four steps a loop, entered as in lgmd_m4_kept_row.
+  ands r0, r5, #3
+  add r5, r5, #3
+  bic r5, r5, #3
+  beq .Lce9_entry0
+  cmp r0, #2
+  beq .Lce9_entry2
+  mov lr, r8
+  mov r12, r9
+  cmp r0, #1
+  beq .Lce9_entry3
+  b .Lce9_entry1
+.Lce9_entry0:
+  cmp r5, #0
+  beq .Lce9_done
+.Lce9_loop:
+  CE9STEP r8, r9, r12, lr, r0, a
+.Lce9_entry1:
+  CE9STEP lr, r12, r9, r8, r0, b
+.Lce9_entry2:
+  CE9STEP r8, r9, r12, lr, r0, c
+.Lce9_entry3:
+  CE9STEP lr, r12, r9, r8, r0, d
+  subs r5, r5, #4
+  bne .Lce9_loop
+.Lce9_done:
+  ldr r0, [sp]
+  add r0, r0, #20
+  stm r0, {r6-r11}
+  pop {r0, r4-r11, pc}
+  CE9FIX r0, a
+  CE9FIX r0, b
+  CE9FIX r0, c
+  CE9FIX r0, d
+  .size lgmd_m4_ce9_extremes_pair, .-lgmd_m4_ce9_extremes_pair
+  .popsection
+
+  .pushsection .text.lgmd_m4_kept_row,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_kept_row
+  .hidden lgmd_m4_kept_row
+  .type lgmd_m4_kept_row, %function
+  .thumb_func
+@ r1-r3 above/mid/below, r4 steps left, r5 pair, r8/r9 min_product, r10/r11 sum; \col the column sum at x, \s S(x),
+@ \t0 \t1 \t2 free. Leaves S(x + 1) in \t0 and the column sum at x + 1 in \t1; \col, \s and \t2 are free after.
+  .macro KEPTSTEP col, s, t0, t1, t2, tag
+  ldr \t0, [r2], #3
+  ldr \t1, [r1], #3
+  asr \t0, \t0, #8
+  add \t1, \t0, \t1, asr #8
+  ldr \t2, [r3], #3
+  add \t1, \t1, \t2, asr #8
+  add \t2, r5, \t1
+  add r5, \col, \t1
+  smull \s, \t2, \s, \t2
+  cmp \s, r8
+  sbcs \col, \t2, r9
+  blt .Lkept_s\tag
+  adds r10, r10, \s
+  adc r11, r11, \t2
+.Lkept_s\tag:
+  .endm
+lgmd_m4_kept_row:
+  push {r0, r4-r11, lr}
+  ldm r0, {r1-r11}
+@ Four steps a loop: n steps enter the loop at step (4 - n % 4) % 4 with n rounded up to a multiple of 4; steps 1
+@ and 3 take the registers of the second role.
+  ands r0, r4, #3
+  add r4, r4, #3
+  bic r4, r4, #3
+  beq .Lkept_entry0
+  cmp r0, #2
+  beq .Lkept_entry2
+  mov lr, r6
+  mov r12, r7
+  cmp r0, #1
+  beq .Lkept_entry3
+  b .Lkept_entry1
+.Lkept_entry0:
+  cmp r4, #0
+  beq .Lkept_done
+.Lkept_loop:
+  KEPTSTEP r6, r7, r12, lr, r0, a
+.Lkept_entry1:
+  KEPTSTEP lr, r12, r7, r6, r0, b
+.Lkept_entry2:
+  KEPTSTEP r6, r7, r12, lr, r0, c
+.Lkept_entry3:
+  KEPTSTEP lr, r12, r7, r6, r0, d
+  subs r4, r4, #4
+  bne .Lkept_loop
+.Lkept_done:
+  ldr r0, [sp]
+  stm r0, {r1-r3}
+  str r5, [r0, #16]
+  str r6, [r0, #20]
+  str r7, [r0, #24]
+  strd r10, r11, [r0, #36]
+  pop {r0, r4-r11, pc}
+  .size lgmd_m4_kept_row, .-lgmd_m4_kept_row
+  .popsection
+
+  .pushsection .text.lgmd_m4_h_row,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_h_row
+  .hidden lgmd_m4_h_row
+  .type lgmd_m4_h_row, %function
+  .thumb_func
+@ r0 r0 (row of P), r1 v1, r2 v2 (each at pair i), r3 h, r4 pairs left, r5 weights; \a1 \b1 v1 at i - 2 and i,
+@ \a2 \b2 v2 at i - 2 and i; r6 r12 lr r11 free. Leaves v1 and v2 at i + 2 in \a1 and \a2, the pointers at i + 2.
+@ As h_row: r6 = 2 diag + corner (A), lr = knight, r12 = Y; h = 2^16 Y - 19195 A - 6919 knight in each lane.
+  .macro HSTEP a1, b1, a2, b2
+  ldr r6, [r1, #-2]
+  ldr r12, [r1, #2]
+  sadd16 r6, r6, r12
+  sadd16 r6, r6, r6
+  sadd16 r6, r6, \a2
+  ldr \a2, [r2, #4]!
+  sadd16 r6, r6, \a2
+  ldr lr, [r2, #-6]
+  ldr r12, [r2, #-2]
+  sadd16 lr, lr, r12
+  sadd16 lr, lr, \a1
+  ldr \a1, [r1, #4]!
+  sadd16 lr, lr, \a1
+  ldr r12, [r0, #-2]
+  ldr r11, [r0, #2]
+  sadd16 r12, r12, r11
+  sadd16 r12, r12, \b1
+  sadd16 r12, r12, r12
+  ldr r11, [r0, #-4]
+  sadd16 r12, r12, r11
+  ldr r11, [r0, #4]!
+  sadd16 r12, r12, r11
+  sadd16 r12, r12, \b2
+  sadd16 r12, r12, r6
+  sadd16 r12, r12, lr
+  lsl r11, r12, #16
+  smlabb r11, r6, r5, r11
+  smlabt r11, lr, r5, r11
+  bfc r12, #0, #16
+  smlatb r12, r6, r5, r12
+  smlatt r12, lr, r5, r12
+  strd r11, r12, [r3], #8
+  .endm
+lgmd_m4_h_row:
+  push {r4-r11, lr}
+  ldr r4, [r0, #16]
+  ldr r5, [r0, #20]
+  ldm r0, {r0-r3}
+@ Four steps a loop, entered as in lgmd_m4_kept_row (steps 1 and 3 start from the other role's registers).
+  ands r6, r4, #3
+  add r4, r4, #3
+  bic r4, r4, #3
+  beq .Lh_entry0
+  cmp r6, #2
+  beq .Lh_entry0
+  ldr r8, [r1, #-4]
+  ldr r7, [r1]
+  ldr r10, [r2, #-4]
+  ldr r9, [r2]
+  cmp r6, #1
+  beq .Lh_entry3
+  b .Lh_entry1
+.Lh_entry0:
+  cmp r4, #0
+  beq .Lh_done
+  ldr r7, [r1, #-4]
+  ldr r8, [r1]
+  ldr r9, [r2, #-4]
+  ldr r10, [r2]
+  cmp r6, #2
+  beq .Lh_entry2
+.Lh_loop:
+  HSTEP r7, r8, r9, r10
+.Lh_entry1:
+  HSTEP r8, r7, r10, r9
+.Lh_entry2:
+  HSTEP r7, r8, r9, r10
+.Lh_entry3:
+  HSTEP r8, r7, r10, r9
+  subs r4, r4, #4
+  bne .Lh_loop
+.Lh_done:
+  pop {r4-r11, pc}
+  .size lgmd_m4_h_row, .-lgmd_m4_h_row
+  .popsection
+
+  .pushsection .text.lgmd_m4_vsums,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_vsums
+  .hidden lgmd_m4_vsums
+  .type lgmd_m4_vsums, %function
+  .thumb_func
+  .macro VQUAD
+  ldrd r6, r7, [r0], #8
+  ldrd r8, r9, [r1], #8
+  sadd16 r6, r6, r8
+  sadd16 r7, r7, r9
+  strd r6, r7, [r4], #8
+  ldrd r10, r11, [r2], #8
+  ldrd r8, r9, [r3], #8
+  sadd16 r10, r10, r8
+  sadd16 r11, r11, r9
+  strd r10, r11, [r5], #8
+  .endm
+lgmd_m4_vsums:
+  push {r4-r11, lr}
+  ldr lr, [r0, #24]
+  ldm r0, {r0-r5}
+@ Two quads a loop; an odd count enters at the second.
+  cmp lr, #0
+  beq .Lv_done
+  tst lr, #1
+  beq .Lv_loop
+  add lr, lr, #1
+  b .Lv_odd
+.Lv_loop:
+  VQUAD
+.Lv_odd:
+  VQUAD
+  subs lr, lr, #2
+  bne .Lv_loop
+.Lv_done:
+  pop {r4-r11, pc}
+  .size lgmd_m4_vsums, .-lgmd_m4_vsums
+  .popsection
+
+  .pushsection .text.lgmd_m4_p_quads,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_p_quads
+  .hidden lgmd_m4_p_quads
+  .type lgmd_m4_p_quads, %function
+  .thumb_func
+@ r0 L_{f-1}, r1 L_{f-2} (any alignment), r2 the slot (word aligned), r3 quads left, r12 the sum of |P|.
+  .macro PQUAD
+  ldr r4, [r0], #4
+  ldr r5, [r1], #4
+  usada8 r12, r4, r5, r12
+  uxtb16 r6, r4
+  uxtb16 r7, r5
+  ssub16 r6, r6, r7
+  uxtb16 r4, r4, ror #8
+  uxtb16 r5, r5, ror #8
+  ssub16 r4, r4, r5
+  pkhbt r7, r6, r4, lsl #16
+  pkhtb r8, r4, r6, asr #16
+  strd r7, r8, [r2], #8
+  .endm
+lgmd_m4_p_quads:
+  push {r4-r8, lr}
+  mov r12, #0
+  cmp r3, #0
+  beq .Lp_done
+  tst r3, #1
+  beq .Lp_loop
+  add r3, r3, #1
+  b .Lp_odd
+.Lp_loop:
+  PQUAD
+.Lp_odd:
+  PQUAD
+  subs r3, r3, #2
+  bne .Lp_loop
+.Lp_done:
+  mov r0, r12
+  pop {r4-r8, pc}
+  .size lgmd_m4_p_quads, .-lgmd_m4_p_quads
+  .popsection
+
+  .pushsection .text.lgmd_m4_s_row_literal,"ax",%progbits
+  .syntax unified
+  .thumb
+  .p2align 2
+  .global lgmd_m4_s_row_literal
+  .hidden lgmd_m4_s_row_literal
+  .type lgmd_m4_s_row_literal, %function
+  .thumb_func
+@ r0 in, r1 prev, r2 h, r3 S, r4 cells left, r5 q, r6 mult, r7 half, r8 shift, r9 the OR, r10 stride.
+  .macro SCELL load_in, tag
+  \load_in
+  ldrb r12, [r1], #1
+  subs r11, r11, r12
+  ldr lr, [r2], #4
+  lsl r12, r11, r5
+  beq .Ls_st\tag
+  teq r11, lr
+  bmi .Ls_st\tag
+  mla lr, lr, r6, r7
+  asr lr, lr, r8
+  sub r12, r12, lr
+.Ls_st\tag:
+  str r12, [r3], #3
+  eor lr, r12, r12, asr #31
+  orr r9, r9, lr
+  .endm
+@ Four cells a loop while four are left, then one at a time.
+  .macro SCELLS load_in, tag
+  subs r4, r4, #4
+  blt .Ls_tail\tag
+.Ls_four\tag:
+  SCELL "\load_in", \tag\()0
+  SCELL "\load_in", \tag\()1
+  SCELL "\load_in", \tag\()2
+  SCELL "\load_in", \tag\()3
+  subs r4, r4, #4
+  bge .Ls_four\tag
+.Ls_tail\tag:
+  adds r4, r4, #4
+  beq .Ls_done
+.Ls_one\tag:
+  SCELL "\load_in", \tag\()4
+  subs r4, r4, #1
+  bne .Ls_one\tag
+  b .Ls_done
+  .endm
+lgmd_m4_s_row_literal:
+  push {r4-r11, lr}
+  ldr r10, [r0, #36]
+  ldm r0, {r0-r8}
+  add r3, r3, #1
+  mov r9, #0
+  cmp r10, #1
+  bne .Ls_strided
+  SCELLS "ldrb r11, [r0], #1", p
+.Ls_strided:
+  SCELLS "ldrb r11, [r0]; add r0, r0, r10", g
+.Ls_done:
+  mov r0, r9
+  pop {r4-r11, pc}
+  .size lgmd_m4_s_row_literal, .-lgmd_m4_s_row_literal
+  .popsection
+)");
+#endif
 
 namespace lgmd {
 
@@ -199,6 +682,10 @@ inline std::uint32_t pair_at(const std::int16_t* row, int i) {
 // then per cell two SMLAxy. r0 is P_{f-1} at the row, v1 = P_{f-1}(y-1) + P_{f-1}(y+1), v2 = P_{f-1}(y-2) +
 // P_{f-1}(y+2), index 0 = cell -2; h gets the row's cells rounded up to an even count.
 void h_row(const std::int16_t* r0, const std::int16_t* v1, const std::int16_t* v2, std::int32_t* h, int w) {
+#if LGMD_DSP_NATIVE
+  const LgmdHRowState st{r0 + 2, v1 + 2, v2 + 2, h, (w + 1) / 2, kWeightPair};
+  lgmd_m4_h_row(&st);
+#else
   using dsp::sadd16;
   for (int x = 0; x < w; x += 2) {
     const int i = x + 2;
@@ -216,6 +703,7 @@ void h_row(const std::int16_t* r0, const std::int16_t* v1, const std::int16_t* v
     h[x + 1] =
         dsp::smlatt(knight, kWeightPair, dsp::smlatb(a2, kWeightPair, static_cast<std::int32_t>(y2 & 0xFFFF0000U)));
   }
+#endif
 }
 
 // S_f of one row from E = L_f - L_{f-1} and h, stored in 24 bits from the first cell to the last; returns a
@@ -268,9 +756,137 @@ class Ce9Row {
   std::int32_t centre_;
 };
 
+// Ce9Row for two rows at once, y (`up`) and y + 1 (`down`), from S rows y - 1 (`above`) to y + 2 (`below`): the two
+// middle rows' sum is shared by both column sums, so a column costs four loads for two cells. run(x0, x1, f) calls
+// f(S(x, y), 9 Ce(x, y), S(x, y + 1), 9 Ce(x, y + 1)).
+class Ce9TwoRows {
+ public:
+  Ce9TwoRows(const std::uint8_t* above, const std::uint8_t* up, const std::uint8_t* down, const std::uint8_t* below)
+      : above_(above), up_(up), down_(down), below_(below), s_up_(load_s24(up, 0)), s_down_(load_s24(down, 0)) {
+    const std::int32_t mid = s_up_ + s_down_;
+    col_up_ = mid + load_s24(above, 0);
+    col_down_ = mid + load_s24(below, 0);
+    pair_up_ = col_up_;
+    pair_down_ = col_down_;
+  }
+  template <typename F>
+  void run(int x0, int x1, F&& f) {
+    for (int x = x0; x < x1; ++x) {
+      const std::int32_t s_up = load_s24(up_, x + 1);
+      const std::int32_t s_down = load_s24(down_, x + 1);
+      const std::int32_t mid = s_up + s_down;
+      const std::int32_t col_up = mid + load_s24(above_, x + 1);
+      const std::int32_t col_down = mid + load_s24(below_, x + 1);
+      f(s_up_, pair_up_ + col_up, s_down_, pair_down_ + col_down);
+      pair_up_ = col_up_ + col_up;
+      pair_down_ = col_down_ + col_down;
+      col_up_ = col_up;
+      col_down_ = col_down;
+      s_up_ = s_up;
+      s_down_ = s_down;
+    }
+  }
+  template <typename F>
+  void last(F&& f) {
+    f(s_up_, pair_up_, s_down_, pair_down_);
+  }
+
+ private:
+  const std::uint8_t* above_;
+  const std::uint8_t* up_;
+  const std::uint8_t* down_;
+  const std::uint8_t* below_;
+  std::int32_t s_up_;
+  std::int32_t s_down_;
+  std::int32_t col_up_ = 0;
+  std::int32_t col_down_ = 0;
+  std::int32_t pair_up_ = 0;
+  std::int32_t pair_down_ = 0;
+};
+
+// max and min of 9 Ce over rows y (`up`) and y + 1 (`down`) into top and bottom.
+void ce9_extremes_two_rows(const std::uint8_t* above, const std::uint8_t* up, const std::uint8_t* down,
+                           const std::uint8_t* below, int w, std::int32_t& top, std::int32_t& bottom) {
+  const auto track = [&](std::int32_t ce9) {
+    top = ce9 > top ? ce9 : top;
+    bottom = ce9 < bottom ? ce9 : bottom;
+  };
+#if LGMD_DSP_NATIVE
+  const std::int32_t mid = load_s24(up, 0) + load_s24(down, 0);
+  LgmdCe9PairState st{above + 3, up + 3, down + 3, below + 3, w - 1, 0, 0, 0, 0, top, bottom};
+  st.col_up = mid + load_s24(above, 0);
+  st.col_down = mid + load_s24(below, 0);
+  st.pair_up = st.col_up;
+  st.pair_down = st.col_down;
+  lgmd_m4_ce9_extremes_pair(&st);
+  top = st.top;
+  bottom = st.bottom;
+  track(st.pair_up);
+  track(st.pair_down);
+#else
+  Ce9TwoRows walk(above, up, down, below);
+  const auto f = [&](std::int32_t, std::int32_t ce9_up, std::int32_t, std::int32_t ce9_down) {
+    track(ce9_up);
+    track(ce9_down);
+  };
+  walk.run(0, w - 1, f);
+  walk.last(f);
+#endif
+}
+
+// Adds the kept G of one row to side_sums: x < half, half <= x < right_from (the middle column of an odd width), the
+// rest.
+void kept_row(const std::uint8_t* above, const std::uint8_t* mid, const std::uint8_t* below, int w, int half,
+              int right_from, std::int64_t min_product, std::int64_t (&side_sums)[3]) {
+  const auto into = [min_product](std::int64_t& sum) {
+    return [&sum, min_product](std::int32_t s, std::int32_t ce9) {
+      const std::int64_t g = static_cast<std::int64_t>(s) * ce9;
+      sum += g >= min_product ? g : 0;
+    };
+  };
+#if LGMD_DSP_NATIVE
+  const std::int32_t s0 = load_s24(mid, 0);
+  const std::int32_t col0 = s0 + load_s24(above, 0) + load_s24(below, 0);
+  const auto min_bits = static_cast<std::uint64_t>(min_product);
+  LgmdKeptRowState st{above + 3,
+                      mid + 3,
+                      below + 3,
+                      0,
+                      col0,
+                      col0,
+                      s0,
+                      static_cast<std::uint32_t>(min_bits),
+                      static_cast<std::int32_t>(min_bits >> 32),
+                      0,
+                      0};
+  const int ends[3] = {half, right_from, w - 1};
+  for (int side = 0, x = 0; side < 3; x = ends[side++]) {
+    const auto sum_bits = static_cast<std::uint64_t>(side_sums[side]);
+    st.sum_lo = static_cast<std::uint32_t>(sum_bits);
+    st.sum_hi = static_cast<std::int32_t>(sum_bits >> 32);
+    st.steps = ends[side] - x;
+    lgmd_m4_kept_row(&st);
+    side_sums[side] =
+        static_cast<std::int64_t>((std::uint64_t{static_cast<std::uint32_t>(st.sum_hi)} << 32) | st.sum_lo);
+  }
+  into(side_sums[2])(st.s, st.pair);
+#else
+  Ce9Row walk(above, mid, below);
+  walk.run(0, half, into(side_sums[0]));
+  walk.run(half, right_from, into(side_sums[1]));
+  walk.run(right_from, w - 1, into(side_sums[2]));
+  walk.last(into(side_sums[2]));
+#endif
+}
+
 // Copies a frame's luma into a packed buffer.
 void copy_luma(const FrameView& frame, std::uint8_t* out) {
   const int w = frame.size.width;
+  if (frame.pixel_stride == 1 && frame.row_pitch == w) {
+    // One copy: memcpy moves words when both ends are aligned, which rows of an odd width are not.
+    std::memcpy(out, frame.data, cells_of(frame.size));
+    return;
+  }
   for (int y = 0; y < frame.size.height; ++y) {
     const std::uint8_t* in = frame.data + static_cast<std::ptrdiff_t>(y) * frame.row_pitch;
     std::uint8_t* row = out + static_cast<std::ptrdiff_t>(y) * w;
@@ -414,14 +1030,19 @@ void IntegerDetector::load_p_row(int row) {
     const std::uint32_t b = dsp::load32(prev2 + x) & mask;
     abs_sum = dsp::usada8(a, b, abs_sum);
     const std::uint32_t even = dsp::ssub16(dsp::uxtb16(a), dsp::uxtb16(b));           // cells x, x + 2
-    const std::uint32_t odd = dsp::ssub16(dsp::uxtb16(a >> 8), dsp::uxtb16(b >> 8));  // cells x + 1, x + 3
-    dsp::store32(slot + x, (even & 0xFFFFU) | (odd << 16));
-    dsp::store32(slot + x + 2, (even >> 16) | (odd & 0xFFFF0000U));
+    const std::uint32_t odd = dsp::ssub16(dsp::uxtb16_ror8(a), dsp::uxtb16_ror8(b));  // cells x + 1, x + 3
+    dsp::store32(slot + x, dsp::pkhbt16(even, odd));
+    dsp::store32(slot + x + 2, dsp::pkhtb16(odd, even));
   };
   int x = 0;
+#if LGMD_DSP_NATIVE
+  abs_sum = lgmd_m4_p_quads(prev, prev2, slot, w / 4);
+  x = w / 4 * 4;
+#else
   for (; x + 4 <= w; x += 4) {
     quad(x, 0xFFFFFFFFU);
   }
+#endif
   if (x < w) {
     quad(x, (std::uint32_t{1} << (8 * (w - x))) - 1);
   }
@@ -440,11 +1061,16 @@ void IntegerDetector::s_row(const FrameView& frame, int row) {
   const std::int16_t* rp1 = ring + ring_slot(row + 1) * pitch;
   const std::int16_t* rp2 = ring + ring_slot(row + 2) * pitch;
   // The padding cells of every ring row are zero, so those of v1 and v2 stay as reset() left them: zero.
+#if LGMD_DSP_NATIVE
+  const LgmdVSumsState vs{rm1 + 2, rp1 + 2, rm2 + 2, rp2 + 2, v1 + 2, v2 + 2, (size_.width + 3) / 4};
+  lgmd_m4_vsums(&vs);
+#else
   const int end = 2 + (size_.width + 3) / 4 * 4;
   for (int i = 2; i < end; i += 2) {
     dsp::store32(v1 + i, dsp::sadd16(pair_at(rm1, i), pair_at(rp1, i)));
     dsp::store32(v2 + i, dsp::sadd16(pair_at(rm2, i), pair_at(rp2, i)));
   }
+#endif
   const int w = size_.width;
   h_row(ring + ring_slot(row) * pitch, v1, v2, h_, w);
   const std::ptrdiff_t base = static_cast<std::ptrdiff_t>(row) * w;
@@ -461,9 +1087,15 @@ void IntegerDetector::s_row(const FrameView& frame, int row) {
   if (wide_) {
     max_abs = rectified ? s_row_cells<std::int64_t, true>(h_, in, stride, prev, s, w, q_s_, rd)
                         : s_row_cells<std::int64_t, false>(h_, in, stride, prev, s, w, q_s_, rd);
+  } else if (rectified) {
+    max_abs = s_row_cells<std::int32_t, true>(h_, in, stride, prev, s, w, q_s_, rd);
   } else {
-    max_abs = rectified ? s_row_cells<std::int32_t, true>(h_, in, stride, prev, s, w, q_s_, rd)
-                        : s_row_cells<std::int32_t, false>(h_, in, stride, prev, s, w, q_s_, rd);
+#if LGMD_DSP_NATIVE
+    const LgmdSRowState st{in, prev, h_, s, w, q_s_, rd.mult, rd.half, rd.shift, static_cast<std::int32_t>(stride)};
+    max_abs = lgmd_m4_s_row_literal(&st) + 1;
+#else
+    max_abs = s_row_cells<std::int32_t, false>(h_, in, stride, prev, s, w, q_s_, rd);
+#endif
   }
   row_max_s_[row] = max_abs;
 }
@@ -509,14 +1141,22 @@ Expected<Record> IntegerDetector::step(const FrameView& frame) {
     walk.run(0, w - 1, f);
     walk.last(f);
   };
+  // Rows y - 1 and y once S row y + 1 is formed.
+  const auto max_two_rows = [&](int y) {
+    ce9_extremes_two_rows(s_at(y - 2), s_at(y - 1), s_at(y), s_at(y + 1), w, top, bottom);
+  };
   for (int y = 0; y < h; ++y) {
     load_p_row(y + 2);
     s_row(frame, y);
-    if (y > 0) {
-      max_row(y - 1);
+    if (y % 2 == 0 && y > 0) {
+      max_two_rows(y - 1);
     }
   }
-  max_row(h - 1);
+  if (h % 2 == 0) {
+    max_two_rows(h - 1);
+  } else {
+    max_row(h - 1);
+  }
   const std::int32_t max_ce9 = top > -bottom ? top : -bottom;
 
   // omega = 0.01 + max|Ce| / C_w, Ce = Ce9 / (9 * 2^q). G >= T_de  <=>  S_q * Ce9_q >= T_de * omega * 9 * 4^q.
@@ -538,23 +1178,11 @@ Expected<Record> IntegerDetector::step(const FrameView& frame) {
     s_needed = need < std::numeric_limits<std::int32_t>::max() ? static_cast<std::int32_t>(need)
                                                                : std::numeric_limits<std::int32_t>::max();
   }
+  const int right_from = middle >= 0 ? half + 1 : half;
   for (int y = 0; y < h; ++y) {
-    if (row_max_s_[y] < s_needed) {
-      continue;
+    if (row_max_s_[y] >= s_needed) {
+      kept_row(s_at(y - 1), s_at(y), s_at(y + 1), w, half, right_from, min_product, side_sums);
     }
-    Ce9Row walk(s_at(y - 1), s_at(y), s_at(y + 1));
-    const auto into = [min_product](std::int64_t& sum) {
-      return [&sum, min_product](std::int32_t s, std::int32_t ce9) {
-        const std::int64_t g = static_cast<std::int64_t>(s) * ce9;
-        sum += g >= min_product ? g : 0;
-      };
-    };
-    walk.run(0, half, into(side_sums[0]));
-    if (middle >= 0) {
-      walk.run(half, half + 1, into(side_sums[1]));
-    }
-    walk.run(middle >= 0 ? half + 1 : half, w - 1, into(side_sums[2]));
-    walk.last(into(side_sums[2]));
   }
   const std::int64_t product_sum = side_sums[0] + side_sums[1] + side_sums[2];
   // S is no longer needed: L_{f-1} moves to the L_{f-2} place in its buffer, and L_f becomes L_{f-1}.
