@@ -18,6 +18,7 @@ add_library(lgmd_sim STATIC
   src/sensors.cpp
   src/scene.cpp
   src/camera.cpp
+  src/camera_simd.cpp
   src/scenario.cpp
   src/command_link.cpp
   src/flight.cpp
@@ -26,6 +27,9 @@ add_library(lgmd_sim STATIC
   src/overhead.cpp
   src/photos.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
+# The camera's images must not depend on the instruction set: no fused multiply-adds in the scalar path or in
+# the vector one (whose AVX2 and AVX-512 versions could otherwise contract; camera_simd_kernel.inc).
+set_source_files_properties(src/camera.cpp src/camera_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(lgmd_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(lgmd_sim PUBLIC lgmd_control lgmd_core PRIVATE lgmd_io tomlplusplus::tomlplusplus $<BUILD_INTERFACE:lgmd_warnings>)
 # lgmd_io reads the photographs of `kind = "photo"` textures (through its OpenCV plugin, loaded only then).

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "camera_trace.hpp"
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -79,9 +81,6 @@ inline double shade(const Texture& t, double inv_cell, double u, double v, doubl
   return mean + (raw - mean) * keep;
 }
 
-// Face illumination: a fixed light from above and one side gives the box's faces distinct greys.
-constexpr double kFaceLight[6] = {0.80, 0.90, 0.85, 0.75, 0.70, 1.00};  // -x, +x, -y, +y, -z, +z normals
-
 // Face coordinates of the hit point on a face perpendicular to `axis`.
 inline void face_uv(int axis, Vec3 p, double& u, double& v) {
   if (axis == 0) {
@@ -125,6 +124,12 @@ Camera::Camera(const CameraConfig& config) : config_(config) {
     }
   }
   accum_.resize(static_cast<std::size_t>(config_.width) * config_.height);
+  // The same directions one array per component, for the vector path's loads.
+  for (const Vec3& r : rays_) {
+    ray_x_.push_back(r.x);
+    ray_y_.push_back(r.y);
+    ray_z_.push_back(r.z);
+  }
 }
 
 bool parse_noise_model(const std::string& name, CameraConfig::Noise& out) {
@@ -137,150 +142,255 @@ bool parse_noise_model(const std::string& name, CameraConfig::Noise& out) {
   return true;
 }
 
+namespace detail {
+
+double trace_ray(const TraceFrame& f, Vec3 r) {
+  const Scene& scene = *f.scene;
+  const Vec3 ex = f.ex, ey = f.ey, ez = f.ez;
+  const double* o = f.o;
+  const double* rmin = f.rmin;
+  const double* rmax = f.rmax;
+  const double* inv_cell = f.inv_cell;
+  const int ss = f.ss;
+  const double d[3] = {ex.x * r.x + ey.x * r.y + ez.x * r.z, ex.y * r.x + ey.y * r.y + ez.y * r.z,
+                       ex.z * r.x + ey.z * r.y + ez.z * r.z};
+  double inv[3];
+#if defined(__SSE2__)
+  // Two of the three divisions in one instruction (correctly rounded either way: the same values), built
+  // from registers (a 16-byte load of two 8-byte stores would stall on store forwarding).
+  const __m128d q = _mm_div_pd(_mm_set1_pd(1.0), _mm_set_pd(d[1], d[0]));
+  inv[0] = _mm_cvtsd_f64(q);
+  inv[1] = _mm_cvtsd_f64(_mm_unpackhi_pd(q, q));
+  inv[2] = 1.0 / d[2];
+#else
+  inv[0] = 1.0 / d[0];
+  inv[1] = 1.0 / d[1];
+  inv[2] = 1.0 / d[2];
+#endif
+  // The room from inside: the nearest exit plane.
+  double t_best = kFar;
+  int axis = 0;
+  int face = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (d[a] == 0.0) continue;
+    const double t = ((d[a] > 0.0 ? rmax[a] : rmin[a]) - o[a]) * inv[a];
+    if (t < t_best) {
+      t_best = t;
+      axis = a;
+      face = 2 * a + (d[a] > 0.0 ? 0 : 1);  // the wall's normal points back at the camera
+    }
+  }
+  const Texture* tex = &scene.room.texture;
+  std::size_t surface = 0;  // index into inv_cell: walls, floor, ceiling, then the obstacles
+  std::uint32_t face_id = static_cast<std::uint32_t>(face);
+  // A pole's hit: its own surface coordinates, light and incidence (the boxes' come from axis and face).
+  bool pole_hit = false;
+  double pole_u = 0.0, pole_v = 0.0, pole_light = 1.0, pole_incidence = 1.0;
+  // Obstacles from outside: slab test for boxes, a quadratic for the side of a pole and a plane for its top.
+  for (std::size_t b = 0; b < scene.obstacles.size(); ++b) {
+    const Box& box = scene.obstacles[b];
+    if (box.shape == Box::Shape::pole) {
+      const double cx = 0.5 * (box.min.x + box.max.x), cy = 0.5 * (box.min.y + box.max.y);
+      const double radius = box.pole_radius();
+      const double fx = o[0] - cx, fy = o[1] - cy;
+      const double qa = d[0] * d[0] + d[1] * d[1];
+      const double qb = 2.0 * (fx * d[0] + fy * d[1]);
+      const double qc = fx * fx + fy * fy - radius * radius;
+      const double disc = qb * qb - 4.0 * qa * qc;
+      if (qa > 0.0 && disc >= 0.0) {
+        const double t = (-qb - std::sqrt(disc)) / (2.0 * qa);
+        const double z = o[2] + t * d[2];
+        if (t > 0.0 && t < t_best && z >= box.min.z && z <= box.max.z) {
+          const double nx = (fx + t * d[0]) / radius, ny = (fy + t * d[1]) / radius;
+          t_best = t;
+          tex = &box.texture;
+          surface = 3 + b;
+          face_id = static_cast<std::uint32_t>(16 + 8 * b + 6);
+          pole_hit = true;
+          pole_u = radius * std::atan2(ny, nx);
+          pole_v = z;
+          pole_light = 0.8 + 0.1 * nx + 0.05 * ny;  // the boxes' faces range from 0.70 to 0.90
+          pole_incidence = std::fabs(nx * d[0] + ny * d[1]);
+          continue;
+        }
+      }
+      if (d[2] != 0.0) {
+        const double t = (box.max.z - o[2]) * inv[2];
+        const double px = fx + t * d[0], py = fy + t * d[1];
+        if (t > 0.0 && t < t_best && px * px + py * py <= radius * radius) {
+          t_best = t;
+          tex = &box.texture;
+          surface = 3 + b;
+          face_id = static_cast<std::uint32_t>(16 + 8 * b + 7);
+          pole_hit = true;
+          pole_u = o[0] + t * d[0];
+          pole_v = o[1] + t * d[1];
+          pole_light = kFaceLight[5];
+          pole_incidence = std::fabs(d[2]);
+        }
+      }
+      continue;
+    }
+    const double bmin[3] = {box.min.x, box.min.y, box.min.z};
+    const double bmax[3] = {box.max.x, box.max.y, box.max.z};
+    double t_near = -kFar, t_far = kFar;
+    int near_axis = 0;
+    for (int a = 0; a < 3; ++a) {
+      double t0 = (bmin[a] - o[a]) * inv[a];
+      double t1 = (bmax[a] - o[a]) * inv[a];
+      if (t0 > t1) std::swap(t0, t1);
+      if (t0 > t_near) {
+        t_near = t0;
+        near_axis = a;
+      }
+      t_far = std::min(t_far, t1);
+    }
+    if (t_near <= t_far && t_near > 0.0 && t_near < t_best) {
+      pole_hit = false;
+      t_best = t_near;
+      axis = near_axis;
+      face = 2 * near_axis + (d[near_axis] > 0.0 ? 0 : 1);
+      tex = &box.texture;
+      surface = 3 + b;
+      face_id = static_cast<std::uint32_t>(16 + 8 * b + face);
+    }
+  }
+  if (pole_hit) {
+    return shade(*tex, inv_cell[surface], pole_u, pole_v, t_best * f.pixel_angle, ss * std::max(pole_incidence, 0.05),
+                 face_id) *
+           pole_light;
+  }
+  if (tex == &scene.room.texture && axis == 2) {
+    tex = d[2] < 0.0 ? &scene.floor : &scene.ceiling;
+    surface = d[2] < 0.0 ? 1 : 2;
+  }
+  const Vec3 p{o[0] + t_best * d[0], o[1] + t_best * d[1], o[2] + t_best * d[2]};
+  double u = 0.0, v = 0.0;
+  face_uv(axis, p, u, v);
+  const double incidence = std::max(std::fabs(d[axis]), 0.05);
+  return shade(*tex, inv_cell[surface], u, v, t_best * f.pixel_angle, ss * incidence, face_id) * kFaceLight[face];
+}
+
+}  // namespace detail
+
+void Camera::set_ray_path(RayPath path) {
+  ray_path_ = path;
+}
+
+bool Camera::ray_path_available(RayPath path) {
+  switch (path) {
+    case RayPath::best:
+    case RayPath::scalar: return true;
+    case RayPath::avx2: return detail::simd_available(1);
+    case RayPath::avx512: return detail::simd_available(2);
+  }
+  return false;
+}
+
+namespace detail {
+
+TraceFrame make_frame(const Scene& scene, Vec3 origin, Vec3 ex, Vec3 ey, Vec3 ez, double pixel_angle, int ss,
+                      TraceScratch& scratch) {
+  TraceFrame f;
+  f.scene = &scene;
+  f.ex = ex;
+  f.ey = ey;
+  f.ez = ez;
+  f.ss = ss;
+  f.pixel_angle = pixel_angle;
+  f.o[0] = origin.x;
+  f.o[1] = origin.y;
+  f.o[2] = origin.z;
+  f.rmin[0] = scene.room.min.x;
+  f.rmin[1] = scene.room.min.y;
+  f.rmin[2] = scene.room.min.z;
+  f.rmax[0] = scene.room.max.x;
+  f.rmax[1] = scene.room.max.y;
+  f.rmax[2] = scene.room.max.z;
+  // 1 / cell of every surface, once per frame rather than once per ray.
+  const std::size_t surfaces = 3 + scene.obstacles.size();
+  std::vector<double>& inv_cell = scratch.inv_cell;
+  inv_cell.resize(surfaces);
+  inv_cell[0] = 1.0 / scene.room.texture.cell;
+  inv_cell[1] = 1.0 / scene.floor.cell;
+  inv_cell[2] = 1.0 / scene.ceiling.cell;
+  for (std::size_t b = 0; b < scene.obstacles.size(); ++b) inv_cell[3 + b] = 1.0 / scene.obstacles[b].texture.cell;
+  f.inv_cell = inv_cell.data();
+  // The vector path's constants: the same values trace_ray computes per ray, computed once.
+  scratch.shades.resize(surfaces);
+  scratch.geoms.resize(scene.obstacles.size());
+  for (std::size_t s = 0; s < surfaces; ++s) {
+    const Texture& t = s == 0   ? scene.room.texture
+                       : s == 1 ? scene.floor
+                       : s == 2 ? scene.ceiling
+                                : scene.obstacles[s - 3].texture;
+    SurfaceShade& sh = scratch.shades[s];
+    sh.kind = static_cast<int>(t.kind);
+    sh.inv_cell = inv_cell[s];
+    sh.low = t.low;
+    sh.high = t.high;
+    sh.mean = 0.5 * (t.low + t.high);
+    sh.span = t.high - t.low;
+    sh.seed_mul = t.seed * 0x27D4EB2Fu;
+    sh.face_base = s < 3 ? 0u : static_cast<std::uint32_t>(16 + 8 * (s - 3));
+  }
+  for (std::size_t b = 0; b < scene.obstacles.size(); ++b) {
+    const Box& box = scene.obstacles[b];
+    ObstacleGeom& g = scratch.geoms[b];
+    g.pole = box.shape == Box::Shape::pole;
+    const double bmin[3] = {box.min.x, box.min.y, box.min.z};
+    const double bmax[3] = {box.max.x, box.max.y, box.max.z};
+    for (int a = 0; a < 3; ++a) {
+      g.lo[a] = bmin[a] - f.o[a];
+      g.hi[a] = bmax[a] - f.o[a];
+    }
+    const double cx = 0.5 * (box.min.x + box.max.x), cy = 0.5 * (box.min.y + box.max.y);
+    const double radius = box.pole_radius();
+    g.fx = f.o[0] - cx;
+    g.fy = f.o[1] - cy;
+    g.qc = g.fx * g.fx + g.fy * g.fy - radius * radius;
+    g.r2 = radius * radius;
+    g.zmin = box.min.z;
+    g.zmax = box.max.z;
+    g.zmax_o = box.max.z - f.o[2];
+  }
+  f.surfaces = scratch.shades.data();
+  f.obstacles = scratch.geoms.data();
+  f.obstacle_count = scratch.geoms.size();
+  return f;
+}
+
+}  // namespace detail
+
 void Camera::accumulate(const Scene& scene, const Pose& pose, float* accum) const {
   const Vec3 origin = pose.position + rotate(pose.attitude, config_.mount);
   // Rotation matrix columns: body x, y, z in the world.
-  const Vec3 ex = rotate(pose.attitude, Vec3{1.0, 0.0, 0.0});
-  const Vec3 ey = rotate(pose.attitude, Vec3{0.0, 1.0, 0.0});
-  const Vec3 ez = rotate(pose.attitude, Vec3{0.0, 0.0, 1.0});
-  const int ss = config_.supersample;
-  const int per_pixel = ss * ss;
+  const detail::TraceFrame f = detail::make_frame(
+      scene, origin, rotate(pose.attitude, Vec3{1.0, 0.0, 0.0}), rotate(pose.attitude, Vec3{0.0, 1.0, 0.0}),
+      rotate(pose.attitude, Vec3{0.0, 0.0, 1.0}), pixel_angle_, config_.supersample, scratch_);
+  const int per_pixel = f.ss * f.ss;
   const double light = scene.light / per_pixel;  // the scene's illumination and the supersample average
-  const double o[3] = {origin.x, origin.y, origin.z};
-  const double rmin[3] = {scene.room.min.x, scene.room.min.y, scene.room.min.z};
-  const double rmax[3] = {scene.room.max.x, scene.room.max.y, scene.room.max.z};
   const std::size_t pixels = static_cast<std::size_t>(config_.width) * config_.height;
+  const std::size_t rays = rays_.size();
+  bool traced = false;
+  if (ray_path_ != RayPath::scalar) {
+    scratch_.light.resize(rays);
+    const int path = ray_path_ == RayPath::avx2 ? 1 : (ray_path_ == RayPath::avx512 ? 2 : 0);
+    traced = detail::trace_rays_simd(f, ray_x_.data(), ray_y_.data(), ray_z_.data(), rays, scratch_.light.data(), path);
+  }
+  if (traced) {
+    const double* value = scratch_.light.data();
+    for (std::size_t k = 0; k < pixels; ++k) {
+      double sum = 0.0;
+      for (int s = 0; s < per_pixel; ++s) sum += *value++;
+      accum[k] += static_cast<float>(sum * light);
+    }
+    return;
+  }
   const Vec3* ray = rays_.data();
-  // 1 / cell of every surface, once per frame rather than once per ray.
-  inv_cell_.resize(3 + scene.obstacles.size());
-  inv_cell_[0] = 1.0 / scene.room.texture.cell;
-  inv_cell_[1] = 1.0 / scene.floor.cell;
-  inv_cell_[2] = 1.0 / scene.ceiling.cell;
-  for (std::size_t b = 0; b < scene.obstacles.size(); ++b) inv_cell_[3 + b] = 1.0 / scene.obstacles[b].texture.cell;
-  const double* inv_cell = inv_cell_.data();
   for (std::size_t k = 0; k < pixels; ++k) {
     double sum = 0.0;
-    for (int s = 0; s < per_pixel; ++s, ++ray) {
-      const Vec3 r = *ray;
-      const double d[3] = {ex.x * r.x + ey.x * r.y + ez.x * r.z, ex.y * r.x + ey.y * r.y + ez.y * r.z,
-                           ex.z * r.x + ey.z * r.y + ez.z * r.z};
-      double inv[3];
-#if defined(__SSE2__)
-      // Two of the three divisions in one instruction (correctly rounded either way: the same values), built
-      // from registers (a 16-byte load of two 8-byte stores would stall on store forwarding).
-      const __m128d q = _mm_div_pd(_mm_set1_pd(1.0), _mm_set_pd(d[1], d[0]));
-      inv[0] = _mm_cvtsd_f64(q);
-      inv[1] = _mm_cvtsd_f64(_mm_unpackhi_pd(q, q));
-      inv[2] = 1.0 / d[2];
-#else
-      inv[0] = 1.0 / d[0];
-      inv[1] = 1.0 / d[1];
-      inv[2] = 1.0 / d[2];
-#endif
-      // The room from inside: the nearest exit plane.
-      double t_best = kFar;
-      int axis = 0;
-      int face = 0;
-      for (int a = 0; a < 3; ++a) {
-        if (d[a] == 0.0) continue;
-        const double t = ((d[a] > 0.0 ? rmax[a] : rmin[a]) - o[a]) * inv[a];
-        if (t < t_best) {
-          t_best = t;
-          axis = a;
-          face = 2 * a + (d[a] > 0.0 ? 0 : 1);  // the wall's normal points back at the camera
-        }
-      }
-      const Texture* tex = &scene.room.texture;
-      std::size_t surface = 0;  // index into inv_cell_: walls, floor, ceiling, then the obstacles
-      std::uint32_t face_id = static_cast<std::uint32_t>(face);
-      // A pole's hit: its own surface coordinates, light and incidence (the boxes' come from axis and face).
-      bool pole_hit = false;
-      double pole_u = 0.0, pole_v = 0.0, pole_light = 1.0, pole_incidence = 1.0;
-      // Obstacles from outside: slab test for boxes, a quadratic for the side of a pole and a plane for its top.
-      for (std::size_t b = 0; b < scene.obstacles.size(); ++b) {
-        const Box& box = scene.obstacles[b];
-        if (box.shape == Box::Shape::pole) {
-          const double cx = 0.5 * (box.min.x + box.max.x), cy = 0.5 * (box.min.y + box.max.y);
-          const double radius = box.pole_radius();
-          const double fx = o[0] - cx, fy = o[1] - cy;
-          const double qa = d[0] * d[0] + d[1] * d[1];
-          const double qb = 2.0 * (fx * d[0] + fy * d[1]);
-          const double qc = fx * fx + fy * fy - radius * radius;
-          const double disc = qb * qb - 4.0 * qa * qc;
-          if (qa > 0.0 && disc >= 0.0) {
-            const double t = (-qb - std::sqrt(disc)) / (2.0 * qa);
-            const double z = o[2] + t * d[2];
-            if (t > 0.0 && t < t_best && z >= box.min.z && z <= box.max.z) {
-              const double nx = (fx + t * d[0]) / radius, ny = (fy + t * d[1]) / radius;
-              t_best = t;
-              tex = &box.texture;
-              surface = 3 + b;
-              face_id = static_cast<std::uint32_t>(16 + 8 * b + 6);
-              pole_hit = true;
-              pole_u = radius * std::atan2(ny, nx);
-              pole_v = z;
-              pole_light = 0.8 + 0.1 * nx + 0.05 * ny;  // the boxes' faces range from 0.70 to 0.90
-              pole_incidence = std::fabs(nx * d[0] + ny * d[1]);
-              continue;
-            }
-          }
-          if (d[2] != 0.0) {
-            const double t = (box.max.z - o[2]) * inv[2];
-            const double px = fx + t * d[0], py = fy + t * d[1];
-            if (t > 0.0 && t < t_best && px * px + py * py <= radius * radius) {
-              t_best = t;
-              tex = &box.texture;
-              surface = 3 + b;
-              face_id = static_cast<std::uint32_t>(16 + 8 * b + 7);
-              pole_hit = true;
-              pole_u = o[0] + t * d[0];
-              pole_v = o[1] + t * d[1];
-              pole_light = kFaceLight[5];
-              pole_incidence = std::fabs(d[2]);
-            }
-          }
-          continue;
-        }
-        const double bmin[3] = {box.min.x, box.min.y, box.min.z};
-        const double bmax[3] = {box.max.x, box.max.y, box.max.z};
-        double t_near = -kFar, t_far = kFar;
-        int near_axis = 0;
-        for (int a = 0; a < 3; ++a) {
-          double t0 = (bmin[a] - o[a]) * inv[a];
-          double t1 = (bmax[a] - o[a]) * inv[a];
-          if (t0 > t1) std::swap(t0, t1);
-          if (t0 > t_near) {
-            t_near = t0;
-            near_axis = a;
-          }
-          t_far = std::min(t_far, t1);
-        }
-        if (t_near <= t_far && t_near > 0.0 && t_near < t_best) {
-          pole_hit = false;
-          t_best = t_near;
-          axis = near_axis;
-          face = 2 * near_axis + (d[near_axis] > 0.0 ? 0 : 1);
-          tex = &box.texture;
-          surface = 3 + b;
-          face_id = static_cast<std::uint32_t>(16 + 8 * b + face);
-        }
-      }
-      if (pole_hit) {
-        sum += shade(*tex, inv_cell[surface], pole_u, pole_v, t_best * pixel_angle_,
-                     ss * std::max(pole_incidence, 0.05), face_id) *
-               pole_light;
-        continue;
-      }
-      if (tex == &scene.room.texture && axis == 2) {
-        tex = d[2] < 0.0 ? &scene.floor : &scene.ceiling;
-        surface = d[2] < 0.0 ? 1 : 2;
-      }
-      const Vec3 p{o[0] + t_best * d[0], o[1] + t_best * d[1], o[2] + t_best * d[2]};
-      double u = 0.0, v = 0.0;
-      face_uv(axis, p, u, v);
-      const double incidence = std::max(std::fabs(d[axis]), 0.05);
-      sum += shade(*tex, inv_cell[surface], u, v, t_best * pixel_angle_, ss * incidence, face_id) * kFaceLight[face];
-    }
+    for (int s = 0; s < per_pixel; ++s, ++ray) sum += detail::trace_ray(f, *ray);
     accum[k] += static_cast<float>(sum * light);
   }
 }

@@ -11,6 +11,32 @@
 
 namespace lgmd::sim {
 
+namespace detail {
+// The vector ray caster's per-frame constants (sim/src/camera_trace.hpp), kept by the Camera for reuse.
+/// A surface's texture as the vector shader needs it: walls, floor, ceiling, then the obstacles.
+struct SurfaceShade {
+  int kind = 0;                                                          ///< Texture::Kind
+  double inv_cell = 0.0, low = 0.0, high = 0.0, mean = 0.0, span = 0.0;  // span = high - low
+  std::uint32_t seed_mul = 0;                                            ///< texture seed * 0x27D4EB2F (tiles)
+  std::uint32_t face_base = 0;  ///< added to the face for the tiles' hash: 0 (room) or 16 + 8 b
+};
+
+/// An obstacle's geometry relative to the frame's ray origin.
+struct ObstacleGeom {
+  bool pole = false;
+  double lo[3] = {}, hi[3] = {};  ///< box: min - origin, max - origin
+  double fx = 0.0, fy = 0.0, qc = 0.0, r2 = 0.0, zmin = 0.0, zmax_o = 0.0, zmax = 0.0;  ///< pole
+};
+
+/// The ray caster's buffers, reused from frame to frame (no allocation per frame).
+struct TraceScratch {
+  std::vector<double> inv_cell;  ///< 1 / cell per surface (walls, floor, ceiling, obstacles)
+  std::vector<SurfaceShade> shades;
+  std::vector<ObstacleGeom> geoms;
+  std::vector<double> light;  ///< the vector path's light per ray
+};
+}  // namespace detail
+
 /// The paper's camera: 99 x 72 luminance at 30 fps, 70 degrees horizontal field of view.
 struct CameraConfig {
   int width = 99;
@@ -77,6 +103,13 @@ class Camera {
   /// The noise-free grey level (float) of every pixel for one pose, into `accum` (added, not replaced).
   void accumulate(const Scene& scene, const Pose& pose, float* accum) const;
 
+  /// Which ray caster accumulate uses. Every path gives the same bits: `best` is the widest vector path the
+  /// CPU has (AVX-512, AVX2) or the scalar one; a path the CPU lacks falls back to scalar (for tests).
+  enum class RayPath : std::uint8_t { best, scalar, avx2, avx512 };
+  void set_ray_path(RayPath path);
+  /// Whether `path` runs as itself on this CPU (scalar and best always do).
+  [[nodiscard]] static bool ray_path_available(RayPath path);
+
   /// The gain of the auto exposure (1 without it).
   [[nodiscard]] double gain() const { return gain_; }
 
@@ -87,8 +120,10 @@ class Camera {
   std::vector<Vec3> rays_;    ///< unit directions in the body frame, supersample^2 per pixel
   std::vector<float> accum_;
   std::vector<float> smeared_;
-  std::vector<float> vignette_;           ///< per-pixel light factor (empty: none)
-  mutable std::vector<double> inv_cell_;  ///< accumulate's 1 / cell per surface (walls, floor, ceiling, obstacles)
+  std::vector<float> vignette_;                ///< per-pixel light factor (empty: none)
+  std::vector<double> ray_x_, ray_y_, ray_z_;  ///< rays_ one array per component (the vector path's loads)
+  mutable detail::TraceScratch scratch_;
+  RayPath ray_path_ = RayPath::best;
   double gain_ = 1.0;
 
   /// Vignetting, noise, gain, rounding of `grey` (gain-1 grey levels) into `out`; then the AE update.

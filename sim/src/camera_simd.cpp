@@ -1,0 +1,76 @@
+// The ray caster across rays: AVX-512 (8 lanes) or AVX2 (4 lanes), chosen at run time, the same kernel
+// (camera_simd_kernel.inc) compiled for each. Without GCC on x86-64 only the scalar path exists.
+#include <cstddef>
+#include <cstdint>
+
+#include "camera_trace.hpp"
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define LGMD_SIM_SIMD 1
+#include <immintrin.h>
+#endif
+
+namespace lgmd::sim::detail {
+
+#if defined(LGMD_SIM_SIMD)
+
+#pragma GCC push_options
+#pragma GCC target("arch=x86-64-v4")
+namespace v4 {
+#define LGMD_LANES 8
+// The maskz form: _mm512_sqrt_pd starts from _mm512_undefined_pd, which GCC 12 takes for uninitialised.
+#define LGMD_SQRT(x) static_cast<vd>(_mm512_maskz_sqrt_pd(0xFF, static_cast<__m512d>(x)))
+#include "camera_simd_kernel.inc"
+#undef LGMD_SQRT
+#undef LGMD_LANES
+}  // namespace v4
+#pragma GCC pop_options
+
+#pragma GCC push_options
+#pragma GCC target("arch=x86-64-v3")
+namespace v3 {
+#define LGMD_LANES 4
+#define LGMD_SQRT(x) static_cast<vd>(_mm256_sqrt_pd(static_cast<__m256d>(x)))
+#include "camera_simd_kernel.inc"
+#undef LGMD_SQRT
+#undef LGMD_LANES
+}  // namespace v3
+#pragma GCC pop_options
+
+bool simd_available(int path) {
+  __builtin_cpu_init();
+  if (path == 2) return __builtin_cpu_supports("x86-64-v4") != 0;
+  if (path == 1) return __builtin_cpu_supports("x86-64-v3") != 0;
+  return simd_available(2) || simd_available(1);
+}
+
+bool trace_rays_simd(const TraceFrame& f, const double* rx, const double* ry, const double* rz, std::size_t n,
+                     double* out, int path) {
+  // Resolved once: the CPU does not change.
+  static const bool has_v4 = simd_available(2);
+  static const bool has_v3 = simd_available(1);
+  if ((path == 0 || path == 2) && has_v4) {
+    v4::trace(f, rx, ry, rz, n, out);
+    return true;
+  }
+  if ((path == 0 || path == 1) && has_v3) {
+    v3::trace(f, rx, ry, rz, n, out);
+    return true;
+  }
+  return false;
+}
+
+#else
+
+bool simd_available(int /*path*/) {
+  return false;
+}
+
+bool trace_rays_simd(const TraceFrame& /*f*/, const double* /*rx*/, const double* /*ry*/, const double* /*rz*/,
+                     std::size_t /*n*/, double* /*out*/, int /*path*/) {
+  return false;
+}
+
+#endif
+
+}  // namespace lgmd::sim::detail

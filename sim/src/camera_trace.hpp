@@ -1,0 +1,47 @@
+// The ray caster's per-frame constants, shared by the scalar path (camera.cpp) and the vector one
+// (camera_simd.cpp). The vector path does, lane by lane, the same IEEE operations in the same order as
+// trace_ray, so both give the same bits; lanes it does not handle (pole hits, photographs, cells out of
+// int32 range) it hands to trace_ray.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "lgmd/sim/camera.hpp"
+#include "lgmd/sim/scene.hpp"
+#include "lgmd/sim/vec.hpp"
+
+namespace lgmd::sim::detail {
+
+// Face illumination: a fixed light from above and one side gives the box's faces distinct greys.
+inline constexpr double kFaceLight[6] = {0.80, 0.90, 0.85, 0.75, 0.70, 1.00};  // -x, +x, -y, +y, -z, +z normals
+
+struct TraceFrame {
+  const Scene* scene = nullptr;
+  const double* inv_cell = nullptr;  ///< 1 / cell per surface
+  const SurfaceShade* surfaces = nullptr;
+  const ObstacleGeom* obstacles = nullptr;
+  std::size_t obstacle_count = 0;
+  Vec3 ex{}, ey{}, ez{};  ///< body axes in the world
+  double o[3] = {};
+  double rmin[3] = {}, rmax[3] = {};
+  double pixel_angle = 0.0;
+  int ss = 1;
+};
+
+/// The frame's constants for a ray origin and body axes (ex, ey, ez in the world), kept in `scratch`.
+TraceFrame make_frame(const Scene& scene, Vec3 origin, Vec3 ex, Vec3 ey, Vec3 ez, double pixel_angle, int ss,
+                      TraceScratch& scratch);
+
+/// One ray's light (the shade times its face's illumination), the reference for every path.
+double trace_ray(const TraceFrame& f, Vec3 r);
+
+/// Light of rays [0, n) given as separate x, y, z arrays into out; false if this CPU has no vector path
+/// (nothing written). path: 0 best available, 1 AVX2 (x86-64-v3), 2 AVX-512 (x86-64-v4).
+bool trace_rays_simd(const TraceFrame& f, const double* rx, const double* ry, const double* rz, std::size_t n,
+                     double* out, int path);
+
+/// Whether the vector path `path` (as above) can run on this CPU.
+bool simd_available(int path);
+
+}  // namespace lgmd::sim::detail
