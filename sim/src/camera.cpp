@@ -520,10 +520,31 @@ void Camera::finish(const float* grey, random::Rng& rng, std::vector<std::uint8_
   // An integer sum (exact, as the double sum of these integers was): a chain of 1-cycle adds instead of a
   // floating-point dependency chain through every pixel.
   std::uint64_t total = 0;
-  for (std::size_t k = 0; k < pixels; ++k) {
+  const bool noisy = cmos || sigma > 0.0f;
+  std::size_t first = 0;
+  if (ray_path_ != RayPath::scalar) {
+    // Whole vectors of pixels, the same bytes; the loop below does the rest.
+    detail::FinishArgs a;
+    a.grey = grey;
+    a.vignette = vignette ? vignette_.data() : nullptr;
+    a.out = out.data();
+    a.total = &total;
+    a.pixels = pixels;
+    a.noisy = noisy;
+    a.cmos = cmos;
+    a.sigma = sigma;
+    a.unit = unit;
+    a.shot_per_grey = shot_per_grey;
+    a.read2 = read2;
+    a.gain = gain;
+    a.state = state;
+    const int path = ray_path_ == RayPath::avx2 ? 1 : (ray_path_ == RayPath::avx512 ? 2 : 0);
+    first = detail::finish_simd(a, path);
+    if (noisy) state += 0x9e3779b97f4a7c15ULL * first;  // the SplitMix64 steps those pixels took
+  }
+  for (std::size_t k = first; k < pixels; ++k) {
     float v = grey[k];
     if (vignette) v *= vignette_[k];
-    const bool noisy = cmos || sigma > 0.0f;
     float z = 0.0f;
     if (noisy) {
       const std::uint64_t r = random::splitmix64(state);

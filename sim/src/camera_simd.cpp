@@ -20,8 +20,10 @@ namespace v4 {
 #define LGMD_LANES 8
 // The maskz form: _mm512_sqrt_pd starts from _mm512_undefined_pd, which GCC 12 takes for uninitialised.
 #define LGMD_SQRT(x) static_cast<vd>(_mm512_maskz_sqrt_pd(0xFF, static_cast<__m512d>(x)))
+#define LGMD_SQRTF(x) static_cast<vf>(_mm256_sqrt_ps(static_cast<__m256>(x)))
 #include "camera_simd_kernel.inc"
 #undef LGMD_SQRT
+#undef LGMD_SQRTF
 #undef LGMD_LANES
 }  // namespace v4
 #pragma GCC pop_options
@@ -31,8 +33,10 @@ namespace v4 {
 namespace v3 {
 #define LGMD_LANES 4
 #define LGMD_SQRT(x) static_cast<vd>(_mm256_sqrt_pd(static_cast<__m256d>(x)))
+#define LGMD_SQRTF(x) static_cast<vf>(_mm_sqrt_ps(static_cast<__m128>(x)))
 #include "camera_simd_kernel.inc"
 #undef LGMD_SQRT
+#undef LGMD_SQRTF
 #undef LGMD_LANES
 }  // namespace v3
 #pragma GCC pop_options
@@ -60,7 +64,19 @@ bool trace_rays_simd(const TraceFrame& f, const double* rx, const double* ry, co
   return false;
 }
 
+std::size_t finish_simd(const FinishArgs& a, int path) {
+  static const bool has_v4 = simd_available(2);
+  static const bool has_v3 = simd_available(1);
+  if ((path == 0 || path == 2) && has_v4) return v4::finish(a);
+  if ((path == 0 || path == 1) && has_v3) return v3::finish(a);
+  return 0;
+}
+
 #else
+
+std::size_t finish_simd(const FinishArgs& /*a*/, int /*path*/) {
+  return 0;
+}
 
 bool simd_available(int /*path*/) {
   return false;

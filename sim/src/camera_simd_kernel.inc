@@ -201,3 +201,60 @@ void trace(const TraceFrame& f, const double* rx, const double* ry, const double
   }
   for (std::size_t i = blocks; i < n; ++i) out[i] = trace_ray(f, Vec3{rx[i], ry[i], rz[i]});
 }
+
+typedef float vf __attribute__((vector_size(kW * 4)));
+typedef std::uint64_t vq __attribute__((vector_size(kW * 8)));
+
+inline vf splat_f(float x) {
+  vf v;
+  for (int i = 0; i < kW; ++i) v[i] = x;
+  return v;
+}
+inline vf load_f(const float* p) {
+  vf v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+inline vf sel(vi m, vf a, vf b) {
+  return m ? a : b;
+}
+
+// Camera::finish's pixel loop over whole vectors: lane k draws SplitMix64's (k + 1)-th output from the
+// frame's state (the sequence's state only steps by a constant: the same words as one after the other).
+std::size_t finish(const FinishArgs& a) {
+  constexpr std::uint64_t kStep = 0x9e3779b97f4a7c15ULL;
+  const std::size_t blocks = a.pixels / kW * kW;
+  vq next;
+  for (int l = 0; l < kW; ++l) next[l] = static_cast<std::uint64_t>(l) + 1;
+  vq total = next - next;
+  for (std::size_t i = 0; i < blocks; i += kW) {
+    vf v = load_f(a.grey + i);
+    if (a.vignette != nullptr) v *= load_f(a.vignette + i);
+    vf z = splat_f(0.0f);
+    if (a.noisy) {
+      vq r = a.state + (i + next) * kStep;
+      r = (r ^ (r >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      r = (r ^ (r >> 27)) * 0x94d049bb133111ebULL;
+      r ^= r >> 31;
+      const vq sum = (r & 0xFFFF) + ((r >> 16) & 0xFFFF) + ((r >> 32) & 0xFFFF) + (r >> 48);  // < 2^18
+      const vf s = __builtin_convertvector(__builtin_convertvector(sum, vi), vf) - 2.0f * 65535.0f;
+      z = a.unit * s;
+    }
+    if (a.cmos) {
+      const vf lit = sel(v < 0.0f, splat_f(0.0f), v);  // std::max(v, 0)
+      v = a.gain * (v + LGMD_SQRTF(lit * a.shot_per_grey + a.read2) * z);
+    } else {
+      if (a.gain != 1.0f) v *= a.gain;
+      v += a.sigma * z;
+    }
+    v = sel(v < 0.0f, splat_f(0.0f), v);  // std::clamp is min(max(v, 0), 255)
+    v = sel(255.0f < v, splat_f(255.0f), v);
+    const vi q = __builtin_convertvector(v + 0.5f, vi) & 0xFF;  // the int's low byte, as the uint8_t cast
+    for (int l = 0; l < kW; ++l) a.out[i + l] = static_cast<std::uint8_t>(q[l]);
+    total += __builtin_convertvector(q, vq);
+  }
+  std::uint64_t sum = 0;
+  for (int l = 0; l < kW; ++l) sum += total[l];
+  *a.total = sum;
+  return blocks;
+}

@@ -41,6 +41,21 @@ double trace_ray(const TraceFrame& f, Vec3 r);
 bool trace_rays_simd(const TraceFrame& f, const double* rx, const double* ry, const double* rz, std::size_t n,
                      double* out, int path);
 
+/// Camera::finish's per-pixel pass (vignetting, noise, gain, 8 bits) as the vector path needs it.
+struct FinishArgs {
+  const float* grey = nullptr;
+  const float* vignette = nullptr;  ///< per-pixel light factor, or none
+  std::uint8_t* out = nullptr;
+  std::uint64_t* total = nullptr;  ///< the sum of the pixels written
+  std::size_t pixels = 0;
+  bool noisy = false, cmos = false;
+  float sigma = 0.0f, unit = 0.0f, shot_per_grey = 0.0f, read2 = 0.0f, gain = 1.0f;
+  std::uint64_t state = 0;  ///< the SplitMix64 state before the first pixel
+};
+
+/// The pixels [0, returned count) of Camera::finish, the same bytes; 0 if the CPU has no vector path.
+std::size_t finish_simd(const FinishArgs& a, int path);
+
 /// Whether the vector path `path` (as above) can run on this CPU.
 bool simd_available(int path);
 

@@ -17,7 +17,7 @@ namespace {
 
 Texture random_texture(random::Rng& rng, const std::shared_ptr<const PhotoSet>& photos) {
   Texture t;
-  t.kind = static_cast<Texture::Kind>(rng.uniform_int(0, 4));
+  t.kind = static_cast<Texture::Kind>(rng.uniform_int(0, photos ? 4 : 3));
   if (t.kind == Texture::Kind::photo) t.photos = photos;
   t.cell = rng.uniform(0.05, 1.0);
   t.low = rng.uniform(0.0, 120.0);
@@ -175,6 +175,41 @@ TEST(CameraSimd, TheArenaFrameIsTheSameImage) {
     scalar.render(s, &pose, 1, ra, a);
     vector.render(s, &pose, 1, rb, b);
     ASSERT_EQ(a, b) << "frame " << i;
+  }
+}
+
+// Every camera effect (smear, rolling shutter, vignetting, CMOS noise, auto exposure) and the plain Gaussian
+// noise, scalar against vector: the same bytes and the same exposure gain, frame after frame.
+TEST(CameraSimd, EveryCameraEffectGivesTheSameImage) {
+  random::Rng scene_rng(11);
+  const Scene s = random_scene(scene_rng, nullptr);
+  for (const Camera::RayPath path : {Camera::RayPath::best, Camera::RayPath::avx2, Camera::RayPath::avx512}) {
+    for (int variant = 0; variant < 3; ++variant) {
+      CameraConfig c;
+      c.width = 53;  // a partial vector at the end
+      c.height = 31;
+      if (variant == 0) {
+        c.readout_s = 0.02;
+        c.vignetting = 0.3;
+        c.noise_model = CameraConfig::Noise::cmos;
+        c.auto_exposure = true;
+      }
+      if (variant == 2) c.noise_sigma = 0.0;
+      Camera scalar(c), vector(c);
+      scalar.set_ray_path(Camera::RayPath::scalar);
+      vector.set_ray_path(path);
+      random::Rng ra(variant + 1), rb(variant + 1);
+      std::vector<std::uint8_t> a, b;
+      for (int i = 0; i < 12; ++i) {
+        const Pose end{Vec3{1.0 + 0.2 * i, 1.5, 1.0}, from_euler(Euler{0.02, 0.05, 0.3 * i})};
+        const Pose start{end.position, from_euler(Euler{0.02, 0.05, 0.3 * i - 0.01 * i})};
+        scalar.render_smeared(s, start, end, ra, a);
+        vector.render_smeared(s, start, end, rb, b);
+        ASSERT_EQ(a, b) << "path " << static_cast<int>(path) << " variant " << variant << " frame " << i;
+        ASSERT_EQ(scalar.gain(), vector.gain());
+      }
+      EXPECT_EQ(ra.next(), rb.next());  // the same draws from the generator
+    }
   }
 }
 

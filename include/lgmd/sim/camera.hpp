@@ -103,8 +103,9 @@ class Camera {
   /// The noise-free grey level (float) of every pixel for one pose, into `accum` (added, not replaced).
   void accumulate(const Scene& scene, const Pose& pose, float* accum) const;
 
-  /// Which ray caster accumulate uses. Every path gives the same bits: `best` is the widest vector path the
-  /// CPU has (AVX-512, AVX2) or the scalar one; a path the CPU lacks falls back to scalar (for tests).
+  /// Which code the ray caster (accumulate) and the noise and rounding pass use. Every path gives the same
+  /// bits: `best` is the widest vector path the CPU has (AVX-512, AVX2) or the scalar one; a path the CPU
+  /// lacks falls back to scalar (for tests).
   enum class RayPath : std::uint8_t { best, scalar, avx2, avx512 };
   void set_ray_path(RayPath path);
   /// Whether `path` runs as itself on this CPU (scalar and best always do).
