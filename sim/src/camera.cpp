@@ -425,6 +425,34 @@ inline float sample(const float* img, int w, int h, double x, double y) {
 
 }  // namespace
 
+namespace detail {
+
+void smear_row(const SmearArgs& a, int yi, double& lag, double& z) {
+  // Rolling shutter: row yi ends its exposure `lag` seconds before the frame's end (the last row).
+  lag = a.h > 1 ? a.readout * (1.0 - static_cast<double>(yi) / (a.h - 1)) : 0.0;
+  z = -(yi - a.cy) * a.inv_f;  // the ray (1, y, z) in camera axes
+}
+
+float smear_pixel(const SmearArgs& a, int xi, int yi, double lag, double z) {
+  const double wx = a.wx, wy = a.wy, wz = a.wz, exposure = a.exposure;
+  const double y = -(xi - a.cx) * a.inv_f;
+  // A static point P moves by -theta x P in camera axes; its image by (du, dv) pixels over the span.
+  const double dX = -(wy * z - wz * y), dY = -(wz - wx * z), dZ = -(wx * y - wy);
+  const double rx = -a.focal * (dY - y * dX) * a.fraction_per_s;  // px/s
+  const double ry = -a.focal * (dZ - z * dX) * a.fraction_per_s;
+  // At age a before the end, pixel (x, y) saw what the end image shows at (x, y) + r a.
+  const double blur_px = (std::fabs(rx) + std::fabs(ry)) * exposure;
+  const int n = exposure > 0.0 ? std::min(kTaps, 1 + static_cast<int>(2.0 * blur_px)) : 1;
+  float sum = 0.0f;
+  for (int j = 0; j < n; ++j) {
+    const double age = lag + a.tap_age[n][j];
+    sum += sample(a.image, a.w, a.h, xi + rx * age, yi + ry * age);
+  }
+  return sum / static_cast<float>(n);
+}
+
+}  // namespace detail
+
 void Camera::render_smeared(const Scene& scene, const Pose& start, const Pose& end, random::Rng& rng,
                             std::vector<std::uint8_t>& out) {
   const int w = config_.width, h = config_.height;
@@ -455,36 +483,33 @@ void Camera::render_smeared(const Scene& scene, const Pose& start, const Pose& e
     finish(accum_.data(), rng, out);  // the image hardly moved: a snapshot
     return;
   }
-  constexpr int kTaps = 8;  // two per pixel of blur, at most eight (only fast rotations need many)
-  const double cx = 0.5 * w - 0.5, cy = 0.5 * h - 0.5;
-  const double inv_f = 1.0 / focal_;
-  const double fraction_per_s = 1.0 / span;
+  detail::SmearArgs a;
+  a.image = accum_.data();
+  a.out = smeared_.data();
+  a.w = w;
+  a.h = h;
+  a.cx = 0.5 * w - 0.5;
+  a.cy = 0.5 * h - 0.5;
+  a.inv_f = 1.0 / focal_;
+  a.focal = focal_;
+  a.fraction_per_s = 1.0 / span;
+  a.exposure = exposure;
+  a.readout = config_.readout_s;
+  a.wx = wx;
+  a.wy = wy;
+  a.wz = wz;
   // The tap ages within the exposure for each tap count n, exposure * (j + 0.5) / n: once per frame instead of
   // a division per tap.
-  double tap_age[kTaps + 1][kTaps] = {};
-  for (int n = 1; n <= kTaps; ++n) {
-    for (int j = 0; j < n; ++j) tap_age[n][j] = exposure * (j + 0.5) / n;
+  for (int n = 1; n <= detail::kTaps; ++n) {
+    for (int j = 0; j < n; ++j) a.tap_age[n][j] = exposure * (j + 0.5) / n;
   }
-  for (int yi = 0; yi < h; ++yi) {
-    // Rolling shutter: row yi ends its exposure `lag` seconds before the frame's end (the last row).
-    const double lag = h > 1 ? config_.readout_s * (1.0 - static_cast<double>(yi) / (h - 1)) : 0.0;
-    const double z = -(yi - cy) * inv_f;  // the ray (1, y, z) in camera axes
-    for (int xi = 0; xi < w; ++xi) {
-      const std::size_t k = static_cast<std::size_t>(yi) * w + xi;
-      const double y = -(xi - cx) * inv_f;
-      // A static point P moves by -theta x P in camera axes; its image by (du, dv) pixels over the span.
-      const double dX = -(wy * z - wz * y), dY = -(wz - wx * z), dZ = -(wx * y - wy);
-      const double rx = -focal_ * (dY - y * dX) * fraction_per_s;  // px/s
-      const double ry = -focal_ * (dZ - z * dX) * fraction_per_s;
-      // At age a before the end, pixel (x, y) saw what the end image shows at (x, y) + r a.
-      const double blur_px = (std::fabs(rx) + std::fabs(ry)) * exposure;
-      const int n = exposure > 0.0 ? std::min(kTaps, 1 + static_cast<int>(2.0 * blur_px)) : 1;
-      float sum = 0.0f;
-      for (int j = 0; j < n; ++j) {
-        const double age = lag + tap_age[n][j];
-        sum += sample(accum_.data(), w, h, xi + rx * age, yi + ry * age);
-      }
-      smeared_[k] = sum / static_cast<float>(n);
+  const int path = ray_path_ == RayPath::avx2 ? 1 : (ray_path_ == RayPath::avx512 ? 2 : 0);
+  if (ray_path_ == RayPath::scalar || !detail::smear_simd(a, path)) {
+    for (int yi = 0; yi < h; ++yi) {
+      double lag = 0.0, z = 0.0;
+      detail::smear_row(a, yi, lag, z);
+      for (int xi = 0; xi < w; ++xi)
+        smeared_[static_cast<std::size_t>(yi) * w + xi] = detail::smear_pixel(a, xi, yi, lag, z);
     }
   }
   finish(smeared_.data(), rng, out);

@@ -21,9 +21,11 @@ namespace v4 {
 // The maskz form: _mm512_sqrt_pd starts from _mm512_undefined_pd, which GCC 12 takes for uninitialised.
 #define LGMD_SQRT(x) static_cast<vd>(_mm512_maskz_sqrt_pd(0xFF, static_cast<__m512d>(x)))
 #define LGMD_SQRTF(x) static_cast<vf>(_mm256_sqrt_ps(static_cast<__m256>(x)))
+#define LGMD_GATHERF(base, at) static_cast<vf>(_mm256_i32gather_ps((base), __builtin_bit_cast(__m256i, at), 4))
 #include "camera_simd_kernel.inc"
 #undef LGMD_SQRT
 #undef LGMD_SQRTF
+#undef LGMD_GATHERF
 #undef LGMD_LANES
 }  // namespace v4
 #pragma GCC pop_options
@@ -34,9 +36,11 @@ namespace v3 {
 #define LGMD_LANES 4
 #define LGMD_SQRT(x) static_cast<vd>(_mm256_sqrt_pd(static_cast<__m256d>(x)))
 #define LGMD_SQRTF(x) static_cast<vf>(_mm_sqrt_ps(static_cast<__m128>(x)))
+#define LGMD_GATHERF(base, at) static_cast<vf>(_mm_i32gather_ps((base), __builtin_bit_cast(__m128i, at), 4))
 #include "camera_simd_kernel.inc"
 #undef LGMD_SQRT
 #undef LGMD_SQRTF
+#undef LGMD_GATHERF
 #undef LGMD_LANES
 }  // namespace v3
 #pragma GCC pop_options
@@ -72,7 +76,25 @@ std::size_t finish_simd(const FinishArgs& a, int path) {
   return 0;
 }
 
+bool smear_simd(const SmearArgs& a, int path) {
+  static const bool has_v4 = simd_available(2);
+  static const bool has_v3 = simd_available(1);
+  if ((path == 0 || path == 2) && has_v4) {
+    v4::smear(a);
+    return true;
+  }
+  if ((path == 0 || path == 1) && has_v3) {
+    v3::smear(a);
+    return true;
+  }
+  return false;
+}
+
 #else
+
+bool smear_simd(const SmearArgs& /*a*/, int /*path*/) {
+  return false;
+}
 
 std::size_t finish_simd(const FinishArgs& /*a*/, int /*path*/) {
   return 0;

@@ -25,6 +25,11 @@ inline vu splat_u(std::uint32_t x) {
   for (int i = 0; i < kW; ++i) v[i] = x;
   return v;
 }
+inline vi splat_i(std::int32_t x) {
+  vi v;
+  for (int i = 0; i < kW; ++i) v[i] = x;
+  return v;
+}
 inline vd load(const double* p) {
   vd v;
   __builtin_memcpy(&v, p, sizeof v);
@@ -257,4 +262,64 @@ std::size_t finish(const FinishArgs& a) {
   for (int l = 0; l < kW; ++l) sum += total[l];
   *a.total = sum;
   return blocks;
+}
+
+inline vf sample_v(const float* img, int w, int h, vd x, vd y) {
+  const double wm = w - 1, hm = h - 1;
+  x = sel(x < 0.0, splat(0.0), sel(x > wm, splat(wm), x));
+  y = sel(y < 0.0, splat(0.0), sel(y > hm, splat(hm), y));
+  vi x0 = __builtin_convertvector(x, vi), y0 = __builtin_convertvector(y, vi);
+  x0 = (w - 2 < x0) ? splat_i(w - 2) : x0;  // std::min(x0, w - 2)
+  y0 = (h - 2 < y0) ? splat_i(h - 2) : y0;
+  const vf fx = __builtin_convertvector(x - __builtin_convertvector(x0, vd), vf);
+  const vf fy = __builtin_convertvector(y - __builtin_convertvector(y0, vd), vf);
+  const vi at = y0 * w + x0;
+  const vf r00 = LGMD_GATHERF(img, at), r01 = LGMD_GATHERF(img + 1, at);
+  const vf r10 = LGMD_GATHERF(img + w, at), r11 = LGMD_GATHERF(img + w + 1, at);
+  const vf top = r00 + fx * (r01 - r00);
+  const vf bottom = r10 + fx * (r11 - r10);
+  return top + fy * (bottom - top);
+}
+
+// smear_pixel (camera.cpp) for kW pixels of a row at once: its double and float operations lane by lane, the
+// taps of each lane in its order (lanes with fewer taps skip the rest).
+void smear(const SmearArgs& a) {
+  const int blocks = a.w / kW * kW;
+  vi lane;
+  for (int l = 0; l < kW; ++l) lane[l] = l;
+  for (int yi = 0; yi < a.h; ++yi) {
+    double lag = 0.0, z = 0.0;
+    smear_row(a, yi, lag, z);
+    float* out = a.out + static_cast<std::size_t>(yi) * a.w;
+    // The terms that do not depend on the column, computed as smear_pixel computes them.
+    const double wyz = a.wy * z, dY = -(a.wz - a.wx * z);
+    for (int xi = 0; xi < blocks; xi += kW) {
+      const vd xd = __builtin_convertvector(xi + lane, vd);
+      const vd y = -(xd - a.cx) * a.inv_f;
+      const vd dX = -(wyz - a.wz * y), dZ = -(a.wx * y - a.wy);
+      const vd rx = -a.focal * (dY - y * dX) * a.fraction_per_s;
+      const vd ry = -a.focal * (dZ - z * dX) * a.fraction_per_s;
+      const vd blur_px = (fabs_v(rx) + fabs_v(ry)) * a.exposure;
+      vi n = splat_i(1);
+      if (a.exposure > 0.0) {
+        const vi more = 1 + __builtin_convertvector(2.0 * blur_px, vi);
+        n = (more < kTaps) ? more : splat_i(kTaps);  // std::min(kTaps, more)
+      }
+      int taps = 0;
+      for (int l = 0; l < kW; ++l) taps = n[l] > taps ? n[l] : taps;
+      vf sum = splat_f(0.0f);
+      const vd yd = splat(static_cast<double>(yi));
+      for (int j = 0; j < taps; ++j) {
+        const vi active = j < n;
+        vd age_in;
+        for (int l = 0; l < kW; ++l) age_in[l] = active[l] != 0 ? a.tap_age[n[l]][j] : 0.0;
+        const vd age = lag + age_in;
+        const vf s = sample_v(a.image, a.w, a.h, xd + rx * age, yd + ry * age);
+        sum = active ? sum + s : sum;
+      }
+      const vf value = sum / __builtin_convertvector(n, vf);
+      __builtin_memcpy(out + xi, &value, sizeof value);
+    }
+    for (int xi = blocks; xi < a.w; ++xi) out[xi] = smear_pixel(a, xi, yi, lag, z);
+  }
 }

@@ -56,6 +56,23 @@ struct FinishArgs {
 /// The pixels [0, returned count) of Camera::finish, the same bytes; 0 if the CPU has no vector path.
 std::size_t finish_simd(const FinishArgs& a, int path);
 
+/// Camera::render_smeared's smear of the end image along each pixel's image motion.
+inline constexpr int kTaps = 8;  // two per pixel of blur, at most eight (only fast rotations need many)
+struct SmearArgs {
+  const float* image = nullptr;  ///< the end image, w x h
+  float* out = nullptr;
+  int w = 0, h = 0;
+  double cx = 0.0, cy = 0.0, inv_f = 0.0, focal = 0.0, fraction_per_s = 0.0, exposure = 0.0, readout = 0.0;
+  double wx = 0.0, wy = 0.0, wz = 0.0;  ///< the rotation over the span in camera axes
+  double tap_age[kTaps + 1][kTaps] = {};
+};
+/// Row yi's readout lag and ray z.
+void smear_row(const SmearArgs& a, int yi, double& lag, double& z);
+/// One smeared pixel, the reference for every path.
+float smear_pixel(const SmearArgs& a, int xi, int yi, double lag, double z);
+/// The whole smear into a.out, the same floats as smear_pixel; false if the CPU has no vector path.
+bool smear_simd(const SmearArgs& a, int path);
+
 /// Whether the vector path `path` (as above) can run on this CPU.
 bool simd_available(int path);
 

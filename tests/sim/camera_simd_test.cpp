@@ -3,6 +3,7 @@
 // on it).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -176,6 +177,53 @@ TEST(CameraSimd, TheArenaFrameIsTheSameImage) {
     vector.render(s, &pose, 1, rb, b);
     ASSERT_EQ(a, b) << "frame " << i;
   }
+}
+
+// The smear's floats before rounding (which would hide an ulp): random images and rotations, the vector
+// paths against smear_pixel.
+TEST(CameraSimd, TheSmearGivesTheScalarFloats) {
+  random::Rng rng(31);
+  int paths = 0;
+  for (const int path : {1, 2}) {
+    if (!detail::simd_available(path)) continue;
+    ++paths;
+    for (int trial = 0; trial < 100; ++trial) {
+      detail::SmearArgs a;
+      a.w = static_cast<int>(rng.uniform_int(5, 70));
+      a.h = static_cast<int>(rng.uniform_int(5, 50));
+      std::vector<float> image(static_cast<std::size_t>(a.w) * a.h), out(image.size(), -1.0f);
+      for (float& v : image) v = static_cast<float>(rng.uniform(0.0, 255.0));
+      a.image = image.data();
+      a.out = out.data();
+      a.cx = 0.5 * a.w - 0.5;
+      a.cy = 0.5 * a.h - 0.5;
+      a.focal = rng.uniform(20.0, 90.0);
+      a.inv_f = 1.0 / a.focal;
+      a.exposure = trial % 5 == 0 ? 0.0 : rng.uniform(0.001, 0.03);
+      a.readout = trial % 3 == 0 ? 0.0 : rng.uniform(0.0, 0.03);
+      a.fraction_per_s = 1.0 / std::max(a.exposure + a.readout, 1e-3);
+      a.wx = rng.uniform(-0.05, 0.05);
+      a.wy = rng.uniform(-0.05, 0.05);
+      a.wz = rng.uniform(-0.05, 0.05);
+      for (int n = 1; n <= detail::kTaps; ++n) {
+        for (int j = 0; j < n; ++j) a.tap_age[n][j] = a.exposure * (j + 0.5) / n;
+      }
+      ASSERT_TRUE(detail::smear_simd(a, path));
+      for (int yi = 0; yi < a.h; ++yi) {
+        double lag = 0.0, z = 0.0;
+        detail::smear_row(a, yi, lag, z);
+        for (int xi = 0; xi < a.w; ++xi) {
+          const float ref = detail::smear_pixel(a, xi, yi, lag, z);
+          const float got = out[static_cast<std::size_t>(yi) * a.w + xi];
+          std::uint32_t ua = 0, ub = 0;
+          std::memcpy(&ua, &ref, 4);
+          std::memcpy(&ub, &got, 4);
+          ASSERT_EQ(ua, ub) << "path " << path << " trial " << trial << " pixel " << xi << "," << yi;
+        }
+      }
+    }
+  }
+  if (paths == 0) GTEST_SKIP() << "no vector path on this CPU";
 }
 
 // Every camera effect (smear, rolling shutter, vignetting, CMOS noise, auto exposure) and the plain Gaussian
