@@ -22,10 +22,16 @@ namespace v4 {
 #define LGMD_SQRT(x) static_cast<vd>(_mm512_maskz_sqrt_pd(0xFF, static_cast<__m512d>(x)))
 #define LGMD_SQRTF(x) static_cast<vf>(_mm256_sqrt_ps(static_cast<__m256>(x)))
 #define LGMD_GATHERF(base, at) static_cast<vf>(_mm256_i32gather_ps((base), __builtin_bit_cast(__m256i, at), 4))
+// The masked forms: the plain ones start from an undefined vector, which GCC 12 takes for uninitialised.
+#define LGMD_GATHERD(base, at) \
+  static_cast<vd>(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, __builtin_bit_cast(__m256i, at), (base), 8))
+#define LGMD_ANY(m) (_mm512_test_epi64_mask(__builtin_bit_cast(__m512i, m), __builtin_bit_cast(__m512i, m)) != 0)
 #include "camera_simd_kernel.inc"
 #undef LGMD_SQRT
 #undef LGMD_SQRTF
 #undef LGMD_GATHERF
+#undef LGMD_GATHERD
+#undef LGMD_ANY
 #undef LGMD_LANES
 }  // namespace v4
 #pragma GCC pop_options
@@ -37,10 +43,16 @@ namespace v3 {
 #define LGMD_SQRT(x) static_cast<vd>(_mm256_sqrt_pd(static_cast<__m256d>(x)))
 #define LGMD_SQRTF(x) static_cast<vf>(_mm_sqrt_ps(static_cast<__m128>(x)))
 #define LGMD_GATHERF(base, at) static_cast<vf>(_mm_i32gather_ps((base), __builtin_bit_cast(__m128i, at), 4))
+#define LGMD_GATHERD(base, at)                                                                           \
+  static_cast<vd>(_mm256_mask_i32gather_pd(_mm256_setzero_pd(), (base), __builtin_bit_cast(__m128i, at), \
+                                           _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8))
+#define LGMD_ANY(m) (_mm256_movemask_pd(__builtin_bit_cast(__m256d, m)) != 0)
 #include "camera_simd_kernel.inc"
 #undef LGMD_SQRT
 #undef LGMD_SQRTF
 #undef LGMD_GATHERF
+#undef LGMD_GATHERD
+#undef LGMD_ANY
 #undef LGMD_LANES
 }  // namespace v3
 #pragma GCC pop_options

@@ -36,9 +36,7 @@ inline vd load(const double* p) {
   return v;
 }
 inline bool any(vl m) {
-  std::int64_t acc = 0;
-  for (int i = 0; i < kW; ++i) acc |= m[i];
-  return acc != 0;
+  return LGMD_ANY(m);
 }
 inline vd fabs_v(vd x) {
   vl bits;
@@ -305,15 +303,13 @@ void smear(const SmearArgs& a) {
         const vi more = 1 + __builtin_convertvector(2.0 * blur_px, vi);
         n = (more < kTaps) ? more : splat_i(kTaps);  // std::min(kTaps, more)
       }
-      int taps = 0;
-      for (int l = 0; l < kW; ++l) taps = n[l] > taps ? n[l] : taps;
       vf sum = splat_f(0.0f);
       const vd yd = splat(static_cast<double>(yi));
-      for (int j = 0; j < taps; ++j) {
+      const vi row = n * kTaps;  // tap_age[n] (lanes with fewer taps read a valid entry, unused)
+      for (int j = 0; j < kTaps; ++j) {
         const vi active = j < n;
-        vd age_in;
-        for (int l = 0; l < kW; ++l) age_in[l] = active[l] != 0 ? a.tap_age[n[l]][j] : 0.0;
-        const vd age = lag + age_in;
+        if (!any(__builtin_convertvector(active, vl))) break;  // no lane has more taps
+        const vd age = lag + LGMD_GATHERD(&a.tap_age[0][0], active ? row + j : splat_i(0));
         const vf s = sample_v(a.image, a.w, a.h, xd + rx * age, yd + ry * age);
         sum = active ? sum + s : sum;
       }
