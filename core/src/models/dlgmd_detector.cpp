@@ -3,10 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
+#include <cstdint>
 
 #include "../reference_layers.hpp"
-#include "convolution.hpp"
 #include "model_passes.hpp"
 
 namespace lgmd {
@@ -14,60 +13,80 @@ namespace lgmd {
 namespace {
 
 constexpr int kRadius = 3;  // 7 x 7 neighbourhood
-constexpr int kSide = 2 * kRadius + 1;
-// The own planes: |P| for three frames, then the fast path's I and S (padded, radius 3), then its product rings.
+// The own planes: |P| for three frames, then the fast path's I and S (padded, radius 3), then its rings.
 constexpr int kOwnPlanes = 5;
+static_assert(detail::kDlgmdRadius == kRadius, "the fast path's padding is the kernels' radius");
 
 detail::PaddedLayout layout_of(Size size) {
   return detail::PaddedLayout(size, detail::kDlgmdRadius);
 }
-static_assert(kSide * kSide == 49, "DlgmdDetector::kTaps");
 
-// Gaussian weights over the 7 x 7 neighbourhood, normalised to sum 1.
-void gaussian(double sigma, double out[kSide][kSide]) {
+// The 1-D factor of the 7 x 7 Gaussian normalised to sum 1: g(i, j) = a(i) a(j), a(d) = e^(-d^2 / (2 sigma^2)) /
+// sum_(|d| <= 3) e^(-d^2 / (2 sigma^2)); out[d] = a(d) for d = 0..3.
+void gaussian_factor(double sigma, double out[kRadius + 1]) {
   double sum = 0.0;
-  for (int dy = -kRadius; dy <= kRadius; ++dy) {
-    for (int dx = -kRadius; dx <= kRadius; ++dx) {
-      const double v = std::exp(-(dx * dx + dy * dy) / (2.0 * sigma * sigma));
-      out[dy + kRadius][dx + kRadius] = v;
-      sum += v;
+  for (int d = -kRadius; d <= kRadius; ++d) sum += std::exp(-(d * d) / (2.0 * sigma * sigma));
+  for (int d = 0; d <= kRadius; ++d) out[d] = std::exp(-(d * d) / (2.0 * sigma * sigma)) / sum;
+}
+
+// H_d(x, y) of kernel k on a packed plane, 0 for a row outside the frame (detail::SeparableKernel).
+float horizontal_sum(const float* plane, Size size, const detail::SeparableKernel& k, int d, int x, int y) {
+  if (y < 0 || y >= size.height) {
+    return 0.0f;
+  }
+  const float* row = plane + static_cast<std::ptrdiff_t>(y) * size.width;
+  const auto at = [&](int c) { return c >= 0 && c < size.width ? row[c] : 0.0f; };
+  float sum = 0.0f;
+  if ((k.mask[d] & 1U) != 0) {
+    sum += k.h[0] * row[x];
+  }
+  for (int j = 1; j <= kRadius; ++j) {
+    if (((k.mask[d] >> j) & 1U) != 0) {
+      sum += k.h[j] * (at(x - j) + at(x + j));
     }
   }
-  for (int r = 0; r < kSide; ++r) {
-    for (int c = 0; c < kSide; ++c) out[r][c] /= sum;
+  return sum;
+}
+
+// The kernel's sum at (x, y): its rows' horizontal sums, weighted, in order of d.
+float separable_sum(const float* plane, Size size, const detail::SeparableKernel& k, int x, int y) {
+  float sum = 0.0f;
+  if (k.mask[0] != 0) {
+    sum += k.v[0] * horizontal_sum(plane, size, k, 0, x, y);
   }
+  for (int d = 1; d <= kRadius; ++d) {
+    if (k.mask[d] != 0) {
+      sum += k.v[d] * (horizontal_sum(plane, size, k, d, x, y - d) + horizontal_sum(plane, size, k, d, x, y + d));
+    }
+  }
+  return sum;
 }
 
 }  // namespace
 
 void DlgmdDetector::make_kernels() {
   const Params& p = params_;
-  double e[kSide][kSide];
-  double i[kSide][kSide];
-  gaussian(p.dlgmd_sigma_e, e);
-  gaussian(p.dlgmd_sigma_i, i);
-  std::size_t* n = tap_count_;
-  n[0] = n[1] = n[2] = 0;
-  for (auto& weights : class_weight_) {
-    std::fill(std::begin(weights), std::end(weights), 0.0f);
-  }
-  for (int dy = -kRadius; dy <= kRadius; ++dy) {
-    for (int dx = -kRadius; dx <= kRadius; ++dx) {
-      const double d = std::sqrt(static_cast<double>(dx * dx + dy * dy));
-      const double we = e[dy + kRadius][dx + kRadius];
-      const double wi = p.dlgmd_a * i[dy + kRadius][dx + kRadius];
-      // Each kernel's weight depends on dx^2 + dy^2 only: one weight per distance class (the fast path's).
-      const int c = detail::dlgmd_class(dx, dy);
-      const auto add = [&](int q, double weight) {
-        taps_[q][n[q]] = {dx, dy, static_cast<float>(weight)};
-        fast_taps_[q][n[q]++] = {dx, dy, c};
-        class_weight_[q][c] = static_cast<float>(weight);
-      };
-      if (we > 1e-6) add(0, we);
-      if (d >= p.dlgmd_rho2) {
-        add(2, wi);
-      } else if (d >= p.dlgmd_rho1) {
-        add(1, wi);
+  double e[kRadius + 1];
+  double i[kRadius + 1];
+  gaussian_factor(p.dlgmd_sigma_e, e);
+  gaussian_factor(p.dlgmd_sigma_i, i);
+  detail::SeparableKernel& excitation = kernels_[0];
+  detail::SeparableKernel& near = kernels_[1];
+  detail::SeparableKernel& far = kernels_[2];
+  for (int d = 0; d <= kRadius; ++d) {
+    excitation.h[d] = excitation.v[d] = static_cast<float>(e[d]);
+    near.h[d] = far.h[d] = static_cast<float>(i[d]);
+    near.v[d] = far.v[d] = static_cast<float>(p.dlgmd_a * i[d]);
+    excitation.mask[d] = 0xF;
+    near.mask[d] = far.mask[d] = 0;
+    // The rings by distance r = sqrt(j^2 + d^2): near on rho1 <= r < rho2, far on r >= rho2.
+    for (int j = 0; j <= kRadius; ++j) {
+      const double r = std::sqrt(static_cast<double>(j * j + d * d));
+      const auto bit = static_cast<std::uint8_t>(1U << j);
+      if (r >= p.dlgmd_rho2) {
+        far.mask[d] |= bit;
+      } else if (r >= p.dlgmd_rho1) {
+        near.mask[d] |= bit;
       }
     }
   }
@@ -130,12 +149,8 @@ Expected<Record> DlgmdDetector::step_fast(const FrameView& frame) {
   const auto threshold = static_cast<float>(std::min(prm.dlgmd_T_g_max, prm.dlgmd_T_g * p_abs_mean_ / 255.0));
   detail::DlgmdPass pass{};
   pass.p = layer(ModelLayer::p);
-  for (int q = 0; q < 3; ++q) {
-    pass.abs[q] = abs_p_[q];
-    pass.taps[q] = fast_taps_[q];
-    pass.tap_count[q] = static_cast<int>(tap_count_[q]);
-    pass.class_weight[q] = class_weight_[q];
-  }
+  for (int q = 0; q < 3; ++q) pass.abs[q] = abs_p_[q];
+  pass.kernels = kernels_;
   pass.rings = rings_;
   pass.i_plane = i_plane_;
   pass.s_plane = s_plane_;
@@ -170,13 +185,18 @@ Expected<Record> DlgmdDetector::step_reference(const FrameView& frame) {
   const float* p = layer(ModelLayer::p);
   for (std::size_t k = 0; k < n; ++k) abs_p_[0][k] = std::fabs(p[k]) * (1.0f / 255.0f);
   // D2: excitation; D3: inhibition from |P_{f-1}| on the near ring and |P_{f-2}| on the far ring.
+  // D4: S = max(0, E - I).
   float* inh = layer(ModelLayer::i);
   float* s = layer(ModelLayer::s);
-  detail::convolve(abs_p_[0], size_, taps_[0], tap_count_[0], s, false);
-  detail::convolve(abs_p_[1], size_, taps_[1], tap_count_[1], inh, false);
-  detail::convolve(abs_p_[2], size_, taps_[2], tap_count_[2], inh, true);
-  // D4: S = max(0, E - I).
-  for (std::size_t k = 0; k < n; ++k) s[k] = std::max(0.0f, s[k] - inh[k]);
+  for (int y = 0; y < size_.height; ++y) {
+    for (int x = 0; x < size_.width; ++x) {
+      const std::size_t k =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(size_.width) + static_cast<std::size_t>(x);
+      const float e = separable_sum(abs_p_[0], size_, kernels_[0], x, y);
+      inh[k] = separable_sum(abs_p_[1], size_, kernels_[1], x, y) + separable_sum(abs_p_[2], size_, kernels_[2], x, y);
+      s[k] = std::max(0.0f, e - inh[k]);
+    }
+  }
   // D5: G = S * Ce, kept where it reaches the FFI-scaled threshold, and saturated at 1.
   float* ce = layer(ModelLayer::ce);
   float* g = layer(ModelLayer::g);

@@ -271,46 +271,70 @@ LGMD_MODEL_INLINE std::uint64_t photoreceptor_body(const FrameView& frame, float
   return abs_sum;
 }
 
-// 16 floats as one value (GCC's vector extension): each version below compiles it to its own registers (one
-// AVX-512 register, two AVX2 or four SSE ones; scalars elsewhere), which keeps a cell block's sums in registers
-// across a tap loop whose length is known only at run time.
-// (Loaded and stored with memcpy, which compiles to unaligned vector moves, and never passed to or returned from a
-// function, whose ABI for such types differs between the versions.)
-typedef float Vec16 __attribute__((vector_size(64)));
-
-// acc[j] += the 16 floats at taps[t] + x + 16 j for each tap t in order, for kBlocks blocks of 16 cells: the blocks'
-// sums are independent, so the adds of one tap overlap instead of waiting on each other.
-template <int kBlocks>
-LGMD_MODEL_INLINE void add_taps(Vec16 (&acc)[kBlocks], const float* const* taps, int count, ptrdiff_t x) {
-  for (int t = 0; t < count; ++t) {
-    const float* at = taps[t] + x;
-    LGMD_MODEL_UNROLL
-    for (int j = 0; j < kBlocks; ++j) {
-      Vec16 v;
-      std::memcpy(&v, at + 16 * j, sizeof v);
-      acc[j] += v;
-    }
+// H_d of one row (SeparableKernel) for the taps j in kMask, cells 0 to count - 1 of a padded row: the terms in
+// the order of j from the first, as the reference adds them (it starts from +0, which adds nothing here: every
+// term is a product of non-negative floats, so none is -0).
+template <unsigned kMask>
+LGMD_MODEL_INLINE void horizontal_row(const float* __restrict in, float* __restrict out, ptrdiff_t count,
+                                      const float (&h)[4]) {
+  constexpr int kFirst = std::countr_zero(kMask);
+  const float h0 = h[0];
+  const float h1 = h[1];
+  const float h2 = h[2];
+  const float h3 = h[3];
+  LGMD_MODEL_IVDEP
+  for (ptrdiff_t x = 0; x < count; ++x) {
+    float sum = kFirst == 0   ? h0 * in[x]
+                : kFirst == 1 ? h1 * (in[x - 1] + in[x + 1])
+                : kFirst == 2 ? h2 * (in[x - 2] + in[x + 2])
+                              : h3 * (in[x - 3] + in[x + 3]);
+    if constexpr (kFirst < 1 && (kMask & 2U) != 0) sum += h1 * (in[x - 1] + in[x + 1]);
+    if constexpr (kFirst < 2 && (kMask & 4U) != 0) sum += h2 * (in[x - 2] + in[x + 2]);
+    if constexpr (kFirst < 3 && (kMask & 8U) != 0) sum += h3 * (in[x - 3] + in[x + 3]);
+    out[x] = sum;
   }
 }
 
-// D2-D4 for kBlocks blocks of 16 cells from x: E, I and S = max(0, E - I) into the padded rows.
-template <int kBlocks>
-LGMD_MODEL_INLINE void dlgmd_blocks(const float* const (&taps)[3][49], const int (&counts)[3], ptrdiff_t x,
-                                    float* s_row, float* i_row) {
-  Vec16 e[kBlocks] = {};
-  add_taps<kBlocks>(e, taps[0], counts[0], x);
-  Vec16 i[kBlocks] = {};
-  add_taps<kBlocks>(i, taps[1], counts[1], x);
-  add_taps<kBlocks>(i, taps[2], counts[2], x);
-  const Vec16 zero = {};
-  LGMD_MODEL_UNROLL
-  for (int j = 0; j < kBlocks; ++j) {
-    const Vec16 d = e[j] - i[j];
-    const Vec16 s_value = zero < d ? d : zero;  // std::max(0.0f, d)
-    std::memcpy(s_row + x + 16 * j, &s_value, sizeof s_value);
-    std::memcpy(i_row + x + 16 * j, &i[j], sizeof i[j]);
+LGMD_MODEL_INLINE void horizontal_row(unsigned mask, const float* in, float* out, ptrdiff_t count,
+                                      const float (&h)[4]) {
+  switch (mask) {
+#define LGMD_MODEL_MASK(m) \
+  case m: horizontal_row<m>(in, out, count, h); break;
+    LGMD_MODEL_MASK(1)
+    LGMD_MODEL_MASK(2)
+    LGMD_MODEL_MASK(3)
+    LGMD_MODEL_MASK(4)
+    LGMD_MODEL_MASK(5)
+    LGMD_MODEL_MASK(6)
+    LGMD_MODEL_MASK(7)
+    LGMD_MODEL_MASK(8)
+    LGMD_MODEL_MASK(9)
+    LGMD_MODEL_MASK(10)
+    LGMD_MODEL_MASK(11)
+    LGMD_MODEL_MASK(12)
+    LGMD_MODEL_MASK(13)
+    LGMD_MODEL_MASK(14)
+    LGMD_MODEL_MASK(15)
+#undef LGMD_MODEL_MASK
+    default: break;
   }
 }
+
+// One kernel's vertical sum at cell x: rows[0] is H_0 of the output row, rows[2d - 1] and rows[2d] H_d of the rows
+// d above and below. A row d without taps points at a zero row with v[d] = 0: its term is +0 and changes nothing,
+// as the reference's skipping it does.
+LGMD_MODEL_INLINE float vertical_at(const float* const (&rows)[7], const float (&v)[4], ptrdiff_t x) {
+  float sum = v[0] * rows[0][x];
+  sum += v[1] * (rows[1][x] + rows[2][x]);
+  sum += v[2] * (rows[3][x] + rows[4][x]);
+  sum += v[3] * (rows[5][x] + rows[6][x]);
+  return sum;
+}
+
+struct VerticalRows {
+  const float* rows[7];
+  float v[4];
+};
 
 LGMD_MODEL_INLINE void dlgmd_body(const PaddedLayout& layout, const DlgmdPass& in, double& k, double& left,
                                   double& right) {
@@ -318,61 +342,77 @@ LGMD_MODEL_INLINE void dlgmd_body(const PaddedLayout& layout, const DlgmdPass& i
   const int h = layout.height;
   constexpr int kR = kDlgmdRadius;
   const ptrdiff_t count = layout.row_cells();
-  const ptrdiff_t ring_len = count + 2 * kR + 16;
   // D1: |P_f| in 0-1 units, as the reference computes it.
   for (int y = 0; y < h; ++y) {
     const float* __restrict p = in.p + static_cast<ptrdiff_t>(y) * w;
     float* __restrict a = in.abs[0] + layout.row(y);
     for (int x = 0; x < w; ++x) a[x] = std::fabs(p[x]) * (1.0f / 255.0f);
   }
-  // The products of each kernel's classes with its plane, for the 7 rows around the output row: ring row r % 7 of
-  // class c of kernel q holds class_weight[q][c] * plane_q over row r's cells -3 to count + 3 (a run of the padded
-  // plane, so the cells past the row are the next row's, as the planes' own runs are).
-  const auto ring = [&](int q, int c, int r) {
-    return in.rings +
-           ((static_cast<ptrdiff_t>(q) * kDlgmdClasses + c) * kDlgmdRingRows + (r + kDlgmdRingRows) % kDlgmdRingRows) *
-               ring_len +
-           kR;
-  };
-  bool used[3][kDlgmdClasses] = {};
+  // Each kernel's distinct row masks, one slot of horizontal sums each: ring row r % 7 of a slot holds H of row r
+  // over cells 0 to count - 1 (a run of the padded plane, so the cells past the row are the next row's, as the
+  // planes' own runs are). After the slots, a zero row for the rows without taps.
+  int slot_of[3][4];
+  unsigned slot_mask[kDlgmdSlots] = {};
+  int slot_kernel[kDlgmdSlots] = {};
+  int slots = 0;
   for (int q = 0; q < 3; ++q) {
-    for (int t = 0; t < in.tap_count[q]; ++t) used[q][in.taps[q][t].cls] = true;
+    const int first = slots;
+    for (int d = 0; d <= kR; ++d) {
+      const unsigned m = in.kernels[q].mask[d];
+      slot_of[q][d] = -1;
+      if (m == 0) continue;
+      for (int s = first; s < slots; ++s) {
+        if (slot_mask[s] == m) slot_of[q][d] = s;
+      }
+      if (slot_of[q][d] < 0) {
+        slot_mask[slots] = m;
+        slot_kernel[slots] = q;
+        slot_of[q][d] = slots++;
+      }
+    }
   }
-  const auto fill_row = [&](int r) {
-    for (int q = 0; q < 3; ++q) {
-      const float* __restrict plane = in.abs[q] + layout.row(r);
-      for (int c = 0; c < kDlgmdClasses; ++c) {
-        if (!used[q][c]) continue;
-        const float wc = in.class_weight[q][c];
-        float* __restrict out = ring(q, c, r);
-        for (ptrdiff_t x = -kR; x < count + kR; ++x) out[x] = wc * plane[x];
-      }
-    }
+  const auto ring = [&](int slot, int r) {
+    return in.rings + (static_cast<ptrdiff_t>(slot) * kDlgmdRingRows + (r + kDlgmdRingRows) % kDlgmdRingRows) * count;
   };
-  for (int r = -kR; r < kR; ++r) fill_row(r);
-  // D2-D4 row by row, to whole vectors past each row's end: E from +0 tap by tap, I from +0 over the near taps
-  // then the far ones, as the reference's convolutions add them (the zero padding's products are +0: adding them
-  // changes nothing), and S = max(0, E - I).
-  const float* tap_at[3][49];
+  const float* zero = in.rings + static_cast<ptrdiff_t>(kDlgmdSlots) * kDlgmdRingRows * count;
+  // (A loop, not a lambda: a lambda does not inherit its function's target and would run baseline code.)
+  for (int r = -kR; r < kR; ++r) {
+    for (int s = 0; s < slots; ++s) {
+      const int q = slot_kernel[s];
+      horizontal_row(slot_mask[s], in.abs[q] + layout.row(r), ring(s, r), count, in.kernels[q].h);
+    }
+  }
+  // D2-D4 row by row, to whole vectors past each row's end: E, the near and far sums, I = near + far and
+  // S = max(0, E - I), each kernel's sum as the reference adds it.
   for (int y = 0; y < h; ++y) {
-    fill_row(y + kR);
+    for (int s = 0; s < slots; ++s) {
+      const int q = slot_kernel[s];
+      horizontal_row(slot_mask[s], in.abs[q] + layout.row(y + kR), ring(s, y + kR), count, in.kernels[q].h);
+    }
+    VerticalRows vr[3];
     for (int q = 0; q < 3; ++q) {
-      for (int t = 0; t < in.tap_count[q]; ++t) {
-        const DlgmdTap& tap = in.taps[q][t];
-        tap_at[q][t] = ring(q, tap.cls, y + tap.dy) + tap.dx;
+      for (int d = 0; d <= kR; ++d) {
+        const int slot = slot_of[q][d];
+        vr[q].v[d] = slot < 0 ? 0.0f : in.kernels[q].v[d];
+        if (d == 0) {
+          vr[q].rows[0] = slot < 0 ? zero : ring(slot, y);
+        } else {
+          vr[q].rows[2 * d - 1] = slot < 0 ? zero : ring(slot, y - d);
+          vr[q].rows[2 * d] = slot < 0 ? zero : ring(slot, y + d);
+        }
       }
     }
-    float* s_row = in.s_plane + layout.row(y);
-    float* i_row = in.i_plane + layout.row(y);
-    // Four blocks of 16 cells at a time (the row's last 1 to 4 in one go): 8 independent sums in flight.
-    const float* const(&taps)[3][49] = tap_at;
-    ptrdiff_t x = 0;
-    for (; count - x > 64; x += 64) dlgmd_blocks<4>(taps, in.tap_count, x, s_row, i_row);
-    switch ((count - x) / 16) {
-      case 1: dlgmd_blocks<1>(taps, in.tap_count, x, s_row, i_row); break;
-      case 2: dlgmd_blocks<2>(taps, in.tap_count, x, s_row, i_row); break;
-      case 3: dlgmd_blocks<3>(taps, in.tap_count, x, s_row, i_row); break;
-      default: dlgmd_blocks<4>(taps, in.tap_count, x, s_row, i_row); break;
+    float* __restrict s_row = in.s_plane + layout.row(y);
+    float* __restrict i_row = in.i_plane + layout.row(y);
+    LGMD_MODEL_IVDEP
+    for (ptrdiff_t x = 0; x < count; ++x) s_row[x] = vertical_at(vr[0].rows, vr[0].v, x);
+    LGMD_MODEL_IVDEP
+    for (ptrdiff_t x = 0; x < count; ++x) i_row[x] = vertical_at(vr[1].rows, vr[1].v, x);
+    LGMD_MODEL_IVDEP
+    for (ptrdiff_t x = 0; x < count; ++x) {
+      const float inh = i_row[x] + vertical_at(vr[2].rows, vr[2].v, x);
+      i_row[x] = inh;
+      s_row[x] = std::max(0.0f, s_row[x] - inh);
     }
     // The cells between this row and the next are Ce's zero padding (S there is not 0: E spreads into them).
     std::fill(s_row + w, s_row + w + kR, 0.0f);
@@ -560,16 +600,7 @@ void dlgmd_pass(const PaddedLayout& layout, const DlgmdPass& in, double& k, doub
 }
 
 std::size_t dlgmd_ring_floats(const PaddedLayout& layout) {
-  const std::size_t ring_len = static_cast<std::size_t>(layout.row_cells() + 2 * kDlgmdRadius + 16);
-  return 3 * kDlgmdClasses * kDlgmdRingRows * ring_len + 16;
-}
-
-int dlgmd_class(int dx, int dy) {
-  constexpr int kDistances[kDlgmdClasses] = {0, 1, 2, 4, 5, 8, 9, 10, 13, 18};
-  const int d = dx * dx + dy * dy;
-  int c = 0;
-  while (c < kDlgmdClasses - 1 && kDistances[c] != d) ++c;
-  return c;
+  return static_cast<std::size_t>(kDlgmdSlots * kDlgmdRingRows + 1) * static_cast<std::size_t>(layout.row_cells());
 }
 
 LGMD_MODEL_VERSIONS(HornSums, horn_pass, (Size size, const HornPass& in), { return horn_body(size, in); })

@@ -84,27 +84,20 @@ struct PaddedLayout {
   [[nodiscard]] std::ptrdiff_t row_cells() const { return (width + 15) / 16 * 16; }
 };
 
-// A D-LGMD tap's class (DlgmdTap, model_detector.hpp) is the index of its distance dx^2 + dy^2 among the 7 x 7's
-// ten (0, 1, 2, 4, 5, 8, 9, 10, 13, 18). The weights are functions of the distance only, so every tap of a class
-// has the same weight, bit for bit, and their products with a cell are one product.
 inline constexpr int kDlgmdRadius = 3;
-inline constexpr int kDlgmdClasses = 10;
 inline constexpr int kDlgmdRingRows = 2 * kDlgmdRadius + 1;
-
-/// The distance class of offset (dx, dy) in the 7 x 7.
-int dlgmd_class(int dx, int dy);
+/// Horizontal sums of the three kernels with distinct row masks (SeparableKernel): at most four each.
+inline constexpr int kDlgmdSlots = 12;
 
 /// Inputs of the D-LGMD's fast pass (docs/models/dlgmd.md D1-D5) for one frame.
 struct DlgmdPass {
-  const float* p;           ///< P_f, packed
-  float* abs[3];            ///< |P_f| / 255 (written), |P_{f-1}| / 255, |P_{f-2}| / 255: padded planes
-  const DlgmdTap* taps[3];  ///< the excitation, near and far taps, in the reference's order
-  int tap_count[3];
-  const float* class_weight[3];  ///< each kernel's weight per class (kDlgmdClasses each; 0 if unused)
-  float* rings;                  ///< dlgmd_ring_floats(layout) floats: products of classes and rows
-  float* i_plane;                ///< I_f, padded (scratch)
-  float* s_plane;                ///< S_f, padded (Ce reads it)
-  float* inh;                    ///< receives the maps i, s, ce and g (packed)
+  const float* p;                  ///< P_f, packed
+  float* abs[3];                   ///< |P_f| / 255 (written), |P_{f-1}| / 255, |P_{f-2}| / 255: padded planes
+  const SeparableKernel* kernels;  ///< the excitation (on abs[0]), near (abs[1]) and far (abs[2]) kernels
+  float* rings;                    ///< dlgmd_ring_floats(layout) floats: the kernels' horizontal sums, 7 rows
+  float* i_plane;                  ///< I_f, padded (scratch)
+  float* s_plane;                  ///< S_f, padded (Ce reads it)
+  float* inh;                      ///< receives the maps i, s, ce and g (packed)
   float* s;
   float* ce;
   float* g;

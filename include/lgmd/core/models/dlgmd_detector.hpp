@@ -26,7 +26,6 @@ class DlgmdDetector : public ModelBase {
   Expected<bool> set_params(const Params& params);
 
  private:
-  static constexpr int kTaps = 49;  // the 7 x 7 neighbourhood
   void make_kernels();
   Expected<Record> step_reference(const FrameView& frame);
   Expected<Record> step_fast(const FrameView& frame);
@@ -35,14 +34,10 @@ class DlgmdDetector : public ModelBase {
   float* abs_p_[3] = {};
   float* i_plane_ = nullptr;  // fast: I and S, padded
   float* s_plane_ = nullptr;
-  float* rings_ = nullptr;  // fast: the products of the kernels' distance classes
-  // The excitation kernel (D2) and the near and far inhibition rings (D3) as sparse taps, made from the
-  // parameters when they are set, not per frame.
-  detail::Tap taps_[3][kTaps] = {};
-  std::size_t tap_count_[3] = {};
-  // The same taps with their distance classes, and each kernel's weight per class, for the fast path.
-  detail::DlgmdTap fast_taps_[3][kTaps] = {};
-  float class_weight_[3][10] = {};
+  float* rings_ = nullptr;  // fast: the kernels' horizontal sums of the last 7 rows
+  // The excitation (D2, on |P_f|) and the near and far inhibition rings (D3, on |P_{f-1}| and |P_{f-2}|) in
+  // separable form, made from the parameters when they are set, not per frame.
+  detail::SeparableKernel kernels_[3] = {};
 };
 
 }  // namespace lgmd

@@ -21,11 +21,14 @@ struct Tap {
   int dy = 0;
   float weight = 0.0f;
 };
-/// A tap of the D-LGMD's fast path: its offset and its distance class (core/src/models/model_passes.hpp).
-struct DlgmdTap {
-  int dx = 0;
-  int dy = 0;
-  int cls = 0;
+/// A D-LGMD kernel over the 7 x 7 in separable form (docs/models/dlgmd.md, "Choices"): out(x, y) = sum over the
+/// rows d = 0..3 with mask[d] != 0 of v[d] * (H_d(x, y - d) + H_d(x, y + d)) (d = 0: H_0(x, y) once), where
+/// H_d(x, y) = sum over the j = 0..3 in mask[d] (bit j) of h[j] * (in(x - j, y) + in(x + j, y)) (j = 0: in(x, y)
+/// once), each sum in that order; cells outside the frame are 0.
+struct SeparableKernel {
+  float h[4] = {};
+  float v[4] = {};
+  std::uint8_t mask[4] = {};
 };
 }  // namespace detail
 
