@@ -15,6 +15,7 @@
 
 #include "../avx512_kernels.hpp"
 #include "../inhibition_kernel.hpp"
+#include "model_avx512.hpp"
 
 #if defined(__GNUC__)
 #define LGMD_MODEL_INLINE inline __attribute__((always_inline))
@@ -89,6 +90,7 @@ LGMD_MODEL_INLINE void onoff_row(const float* on, const float* on_prev, const fl
   }
 }
 
+template <bool kAvx512>
 LGMD_MODEL_INLINE OnOffSums onoff_pass1_body(const FastLayout& layout, const OnOffPass& in) {
   const int w = layout.width;
   const int h = layout.height;
@@ -117,10 +119,21 @@ LGMD_MODEL_INLINE OnOffSums onoff_pass1_body(const FastLayout& layout, const OnO
   const float w_on = in.w_on;
   const float w_off = in.w_off;
   const float w_onoff = in.w_onoff;
-  for (int y = 0; y < h; ++y) {
-    const ptrdiff_t r = layout.row(y);
-    onoff_row(in.on + r, in.on_prev + r, in.off + r, in.off_prev + r, stride, count, now, before, w_on, w_off, w_onoff,
-              in.s_plane + r, in.inh_plane + r);
+#if defined(LGMD_AVX512_KERNELS)
+  if constexpr (kAvx512) {
+    for (int y = 0; y < h; y += 4) {
+      const ptrdiff_t r = layout.row(y);
+      avx512::onoff_rows(in.on + r, in.on_prev + r, in.off + r, in.off_prev + r, stride, count, std::min(4, h - y),
+                         in.now, in.before, w_on, w_off, w_onoff, in.s_plane + r, in.inh_plane + r);
+    }
+  }
+#endif
+  if constexpr (!kAvx512) {
+    for (int y = 0; y < h; ++y) {
+      const ptrdiff_t r = layout.row(y);
+      onoff_row(in.on + r, in.on_prev + r, in.off + r, in.off_prev + r, stride, count, now, before, w_on, w_off,
+                w_onoff, in.s_plane + r, in.inh_plane + r);
+    }
   }
   // O6 up to the product: Ce from S's row sums (zero padding) and S * Ce, to whole vectors past each row's end as
   // above (the cells between rows get S = 0, so their products are 0, as fast_pass2 needs), with the largest
@@ -574,8 +587,33 @@ LGMD_MODEL_INLINE void horn_residual_body(const float* __restrict radial, const 
   }
 #endif
 
-LGMD_MODEL_VERSIONS(OnOffSums, onoff_pass1, (const FastLayout& layout, const OnOffPass& in),
-                    { return onoff_pass1_body(layout, in); })
+// onoff_pass1's AVX-512 version runs the hand-written row kernel (model_avx512.hpp), which gives the same bits.
+#if defined(LGMD_X86_DISPATCH)
+namespace {
+__attribute__((target("arch=x86-64-v4"))) OnOffSums onoff_pass1_for_cpu(const FastLayout& layout,
+                                                                         const OnOffPass& in) {
+  return onoff_pass1_body<true>(layout, in);
+}
+__attribute__((target("arch=x86-64-v3"))) OnOffSums onoff_pass1_for_cpu(const FastLayout& layout,
+                                                                         const OnOffPass& in) {
+  return onoff_pass1_body<false>(layout, in);
+}
+__attribute__((target("default"))) OnOffSums onoff_pass1_for_cpu(const FastLayout& layout, const OnOffPass& in) {
+  return onoff_pass1_body<false>(layout, in);
+}
+}  // namespace
+#else
+namespace {
+#if defined(LGMD_AVX512_KERNELS)
+constexpr bool kModelAvx512 = true;
+#else
+constexpr bool kModelAvx512 = false;
+#endif
+inline OnOffSums onoff_pass1_for_cpu(const FastLayout& layout, const OnOffPass& in) {
+  return onoff_pass1_body<kModelAvx512>(layout, in);
+}
+}  // namespace
+#endif
 LGMD_MODEL_VERSIONS(void, threshold_products,
                     (const FastLayout& layout, const float* product, float inv_omega, float t_de, float* g),
                     { threshold_body(layout, product, inv_omega, t_de, g); })
