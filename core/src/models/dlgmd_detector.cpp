@@ -37,13 +37,13 @@ float horizontal_sum(const float* plane, Size size, const detail::SeparableKerne
   const float* row = plane + static_cast<std::ptrdiff_t>(y) * size.width;
   const auto at = [&](int c) { return c >= 0 && c < size.width ? row[c] : 0.0f; };
   float sum = 0.0f;
-  if ((k.mask[d] & 1U) != 0) {
-    sum += k.h[0] * row[x];
-  }
-  for (int j = 1; j <= kRadius; ++j) {
+  for (int j = kRadius; j >= 1; --j) {
     if (((k.mask[d] >> j) & 1U) != 0) {
       sum += k.h[j] * (at(x - j) + at(x + j));
     }
+  }
+  if ((k.mask[d] & 1U) != 0) {
+    sum += k.h[0] * row[x];
   }
   return sum;
 }

@@ -29,6 +29,23 @@
 #define LGMD_MODEL_IVDEP
 #endif
 
+// One version per instruction set (GCC function multiversioning, resolved when the program loads), as the paper's
+// pass 1 (fast_pass.cpp); each inlines the same body, vectorised for its own instruction set. The versions are
+// internal and called through a plain function: a caller in another file would bind to the default version.
+#if defined(LGMD_X86_DISPATCH)
+#define LGMD_MODEL_VERSIONS(ret, name, params, ...)                                   \
+  namespace {                                                                         \
+  __attribute__((target("arch=x86-64-v4"))) ret name##_for_cpu params __VA_ARGS__     \
+      __attribute__((target("arch=x86-64-v3"))) ret name##_for_cpu params __VA_ARGS__ \
+      __attribute__((target("default"))) ret name##_for_cpu params __VA_ARGS__        \
+  }
+#else
+#define LGMD_MODEL_VERSIONS(ret, name, params, ...) \
+  namespace {                                       \
+  inline ret name##_for_cpu params __VA_ARGS__      \
+  }
+#endif
+
 namespace lgmd::detail {
 
 namespace {
@@ -284,35 +301,47 @@ LGMD_MODEL_INLINE std::uint64_t photoreceptor_body(const FrameView& frame, float
   return abs_sum;
 }
 
-// H_d of one row (SeparableKernel) for the taps j in kMask, cells 0 to count - 1 of a padded row: the terms in
-// the order of j from the first, as the reference adds them (it starts from +0, which adds nothing here: every
-// term is a product of non-negative floats, so none is -0).
-template <unsigned kMask>
-LGMD_MODEL_INLINE void horizontal_row(const float* __restrict in, float* __restrict out, ptrdiff_t count,
+// H of one row (SeparableKernel) over cells 0 to count - 1 of a padded row: the terms h_j (in(x - j) + in(x + j))
+// (j = 0: h_0 in(x)) of the j in kMask from j = 3 down, as the reference adds them (it starts from +0, which adds
+// nothing here: every term is a product of non-negative floats, never -0). After term j the sum so far goes to
+// out[j] if kStores has j, so the suffixes {lo..3} of one mask, which is what the far ring's rows are, come from one
+// pass.
+#define LGMD_DLGMD_TERM(j) ((j) == 0 ? h0 * in[x] : h##j * (in[x - (j)] + in[x + (j)]))
+template <unsigned kMask, unsigned kStores>
+LGMD_MODEL_INLINE void horizontal_row(const float* __restrict in, float* const (&out)[4], ptrdiff_t count,
                                       const float (&h)[4]) {
-  constexpr int kFirst = std::countr_zero(kMask);
+  constexpr int kTop = std::bit_width(kMask) - 1;
   const float h0 = h[0];
   const float h1 = h[1];
   const float h2 = h[2];
   const float h3 = h[3];
+  float* __restrict o0 = out[0];
+  float* __restrict o1 = out[1];
+  float* __restrict o2 = out[2];
+  float* __restrict o3 = out[3];
   LGMD_MODEL_IVDEP
   for (ptrdiff_t x = 0; x < count; ++x) {
-    float sum = kFirst == 0   ? h0 * in[x]
-                : kFirst == 1 ? h1 * (in[x - 1] + in[x + 1])
-                : kFirst == 2 ? h2 * (in[x - 2] + in[x + 2])
-                              : h3 * (in[x - 3] + in[x + 3]);
-    if constexpr (kFirst < 1 && (kMask & 2U) != 0) sum += h1 * (in[x - 1] + in[x + 1]);
-    if constexpr (kFirst < 2 && (kMask & 4U) != 0) sum += h2 * (in[x - 2] + in[x + 2]);
-    if constexpr (kFirst < 3 && (kMask & 8U) != 0) sum += h3 * (in[x - 3] + in[x + 3]);
-    out[x] = sum;
+    float sum = kTop == 3   ? LGMD_DLGMD_TERM(3)
+                : kTop == 2 ? LGMD_DLGMD_TERM(2)
+                : kTop == 1 ? LGMD_DLGMD_TERM(1)
+                            : LGMD_DLGMD_TERM(0);
+    if constexpr ((kStores & 8U) != 0) o3[x] = sum;
+    if constexpr (kTop > 2 && (kMask & 4U) != 0) sum += LGMD_DLGMD_TERM(2);
+    if constexpr ((kStores & 4U) != 0) o2[x] = sum;
+    if constexpr (kTop > 1 && (kMask & 2U) != 0) sum += LGMD_DLGMD_TERM(1);
+    if constexpr ((kStores & 2U) != 0) o1[x] = sum;
+    if constexpr (kTop > 0 && (kMask & 1U) != 0) sum += LGMD_DLGMD_TERM(0);
+    if constexpr ((kStores & 1U) != 0) o0[x] = sum;
   }
 }
+#undef LGMD_DLGMD_TERM
 
-LGMD_MODEL_INLINE void horizontal_row(unsigned mask, const float* in, float* out, ptrdiff_t count,
+// One mask's H into out[lowest j of the mask].
+LGMD_MODEL_INLINE void horizontal_row(unsigned mask, const float* in, float* const (&out)[4], ptrdiff_t count,
                                       const float (&h)[4]) {
   switch (mask) {
 #define LGMD_MODEL_MASK(m) \
-  case m: horizontal_row<m>(in, out, count, h); break;
+  case m: horizontal_row<m, (m) & (0U - (m))>(in, out, count, h); break;
     LGMD_MODEL_MASK(1)
     LGMD_MODEL_MASK(2)
     LGMD_MODEL_MASK(3)
@@ -333,16 +362,128 @@ LGMD_MODEL_INLINE void horizontal_row(unsigned mask, const float* in, float* out
   }
 }
 
-// One kernel's vertical sum at cell x: rows[0] is H_0 of the output row, rows[2d - 1] and rows[2d] H_d of the rows
-// d above and below. A row d without taps points at a zero row with v[d] = 0: its term is +0 and changes nothing,
-// as the reference's skipping it does.
-LGMD_MODEL_INLINE float vertical_at(const float* const (&rows)[7], const float (&v)[4], ptrdiff_t x) {
-  float sum = v[0] * rows[0][x];
-  sum += v[1] * (rows[1][x] + rows[2][x]);
-  sum += v[2] * (rows[3][x] + rows[4][x]);
-  sum += v[3] * (rows[5][x] + rows[6][x]);
-  return sum;
+// The suffixes {lo..3} for the lo in `stores` in one pass, each into out[lo].
+LGMD_MODEL_INLINE void suffix_rows(unsigned stores, const float* in, float* const (&out)[4], ptrdiff_t count,
+                                   const float (&h)[4]) {
+  switch (stores) {
+#define LGMD_MODEL_STORES(m) \
+  case m: horizontal_row<0xFU & ~(((m) & (0U - (m))) - 1U), m>(in, out, count, h); break;
+    LGMD_MODEL_STORES(1)
+    LGMD_MODEL_STORES(2)
+    LGMD_MODEL_STORES(3)
+    LGMD_MODEL_STORES(4)
+    LGMD_MODEL_STORES(5)
+    LGMD_MODEL_STORES(6)
+    LGMD_MODEL_STORES(7)
+    LGMD_MODEL_STORES(8)
+    LGMD_MODEL_STORES(9)
+    LGMD_MODEL_STORES(10)
+    LGMD_MODEL_STORES(11)
+    LGMD_MODEL_STORES(12)
+    LGMD_MODEL_STORES(13)
+    LGMD_MODEL_STORES(14)
+    LGMD_MODEL_STORES(15)
+#undef LGMD_MODEL_STORES
+    default: break;
+  }
 }
+
+// One kernel's vertical sum over cells 0 to count - 1 (SeparableKernel): rows[0] is H_0 of the output row,
+// rows[2d - 1] and rows[2d] H_d of the rows d above and below, for the d in kRows (the rows with taps), in order of
+// d as the reference adds them. kKind 0 stores it to a; 1 to b; 2 adds it to b (I = near + far) and stores
+// max(0, a - I) to a (S).
+#define LGMD_DLGMD_ROW(d) \
+  ((d) == 0 ? v0 * r0[x] : (d) == 1 ? v1 * (r1[x] + r2[x]) : (d) == 2 ? v2 * (r3[x] + r4[x]) : v3 * (r5[x] + r6[x]))
+template <unsigned kRows, int kKind>
+LGMD_MODEL_INLINE void vertical_row(const float* const (&rows)[7], const float (&v)[4], float* __restrict a,
+                                    float* __restrict b, ptrdiff_t count) {
+  constexpr int kFirst = kRows == 0 ? 4 : std::countr_zero(kRows);
+  const float* __restrict r0 = rows[0];
+  const float* __restrict r1 = rows[1];
+  const float* __restrict r2 = rows[2];
+  const float* __restrict r3 = rows[3];
+  const float* __restrict r4 = rows[4];
+  const float* __restrict r5 = rows[5];
+  const float* __restrict r6 = rows[6];
+  const float v0 = v[0];
+  const float v1 = v[1];
+  const float v2 = v[2];
+  const float v3 = v[3];
+  LGMD_MODEL_IVDEP
+  for (ptrdiff_t x = 0; x < count; ++x) {
+    float sum = kFirst == 0   ? LGMD_DLGMD_ROW(0)
+                : kFirst == 1 ? LGMD_DLGMD_ROW(1)
+                : kFirst == 2 ? LGMD_DLGMD_ROW(2)
+                : kFirst == 3 ? LGMD_DLGMD_ROW(3)
+                              : 0.0f;
+    if constexpr (kFirst < 1 && (kRows & 2U) != 0) sum += LGMD_DLGMD_ROW(1);
+    if constexpr (kFirst < 2 && (kRows & 4U) != 0) sum += LGMD_DLGMD_ROW(2);
+    if constexpr (kFirst < 3 && (kRows & 8U) != 0) sum += LGMD_DLGMD_ROW(3);
+    if constexpr (kKind == 0) {
+      a[x] = sum;
+    } else if constexpr (kKind == 1) {
+      b[x] = sum;
+    } else {
+      const float inh = b[x] + sum;
+      b[x] = inh;
+      a[x] = std::max(0.0f, a[x] - inh);
+    }
+  }
+}
+#undef LGMD_DLGMD_ROW
+
+template <int kKind>
+LGMD_MODEL_INLINE void vertical_row(unsigned rows_with_taps, const float* const (&rows)[7], const float (&v)[4],
+                                    float* a, float* b, ptrdiff_t count) {
+  switch (rows_with_taps) {
+#define LGMD_MODEL_ROWS(m) \
+  case m: vertical_row<m, kKind>(rows, v, a, b, count); break;
+    LGMD_MODEL_ROWS(0)
+    LGMD_MODEL_ROWS(1)
+    LGMD_MODEL_ROWS(2)
+    LGMD_MODEL_ROWS(3)
+    LGMD_MODEL_ROWS(4)
+    LGMD_MODEL_ROWS(5)
+    LGMD_MODEL_ROWS(6)
+    LGMD_MODEL_ROWS(7)
+    LGMD_MODEL_ROWS(8)
+    LGMD_MODEL_ROWS(9)
+    LGMD_MODEL_ROWS(10)
+    LGMD_MODEL_ROWS(11)
+    LGMD_MODEL_ROWS(12)
+    LGMD_MODEL_ROWS(13)
+    LGMD_MODEL_ROWS(14)
+    LGMD_MODEL_ROWS(15)
+#undef LGMD_MODEL_ROWS
+    default: break;
+  }
+}
+
+// The D-LGMD's row loops as functions of their own (one version per instruction set, as the entry points): inlined
+// into dlgmd_body, GCC's register allocation over the whole pass kept their row pointers on the stack and reloaded
+// them every vector.
+LGMD_MODEL_VERSIONS(void, dlgmd_horizontal,
+                    (unsigned mask, unsigned stores, const float* in, float* const (&out)[4], ptrdiff_t count,
+                     const float (&h)[4]),
+                    {
+                      if (stores == (mask & (0U - mask))) {
+                        horizontal_row(mask, in, out, count, h);
+                      } else {
+                        suffix_rows(stores, in, out, count, h);
+                      }
+                    })
+LGMD_MODEL_VERSIONS(void, dlgmd_vertical,
+                    (int kind, unsigned rows_with_taps, const float* const (&rows)[7], const float (&v)[4], float* a,
+                     float* b, ptrdiff_t count),
+                    {
+                      if (kind == 0) {
+                        vertical_row<0>(rows_with_taps, rows, v, a, b, count);
+                      } else if (kind == 1) {
+                        vertical_row<1>(rows_with_taps, rows, v, a, b, count);
+                      } else {
+                        vertical_row<2>(rows_with_taps, rows, v, a, b, count);
+                      }
+                    })
 
 struct VerticalRows {
   const float* rows[7];
@@ -361,109 +502,139 @@ LGMD_MODEL_INLINE void dlgmd_body(const PaddedLayout& layout, const DlgmdPass& i
     float* __restrict a = in.abs[0] + layout.row(y);
     for (int x = 0; x < w; ++x) a[x] = std::fabs(p[x]) * (1.0f / 255.0f);
   }
-  // Each kernel's distinct row masks, one slot of horizontal sums each: ring row r % 7 of a slot holds H of row r
-  // over cells 0 to count - 1 (a run of the padded plane, so the cells past the row are the next row's, as the
-  // planes' own runs are). After the slots, a zero row for the rows without taps.
+  // Each kernel's distinct row masks, one slot of horizontal sums each. A kernel's masks that are suffixes {lo..3}
+  // (the excitation's one, the far ring's) are made in one pass; the others (the near ring's segments) one by one.
   int slot_of[3][4];
-  unsigned slot_mask[kDlgmdSlots] = {};
-  int slot_kernel[kDlgmdSlots] = {};
   int slots = 0;
+  unsigned suffix_stores[3] = {};
+  int suffix_slot[3][4] = {};
+  unsigned other_mask[kDlgmdSlots] = {};
+  int other_slot[kDlgmdSlots] = {};
+  int other_kernel[kDlgmdSlots] = {};
+  int others = 0;
   for (int q = 0; q < 3; ++q) {
-    const int first = slots;
+    unsigned seen[4] = {};
+    int seen_slot[4] = {};
+    int distinct = 0;
     for (int d = 0; d <= kR; ++d) {
       const unsigned m = in.kernels[q].mask[d];
       slot_of[q][d] = -1;
       if (m == 0) continue;
-      for (int s = first; s < slots; ++s) {
-        if (slot_mask[s] == m) slot_of[q][d] = s;
+      for (int s = 0; s < distinct; ++s) {
+        if (seen[s] == m) slot_of[q][d] = seen_slot[s];
       }
       if (slot_of[q][d] < 0) {
-        slot_mask[slots] = m;
-        slot_kernel[slots] = q;
-        slot_of[q][d] = slots++;
+        seen[distinct] = m;
+        seen_slot[distinct++] = slot_of[q][d] = slots++;
+      }
+    }
+    bool suffixes = true;
+    for (int s = 0; s < distinct; ++s) suffixes = suffixes && (seen[s] | (seen[s] - 1U)) == 0xFU;
+    for (int s = 0; s < distinct; ++s) {
+      if (suffixes) {
+        const int lo = std::countr_zero(seen[s]);
+        suffix_stores[q] |= 1U << lo;
+        suffix_slot[q][lo] = seen_slot[s];
+      } else {
+        other_mask[others] = seen[s];
+        other_slot[others] = seen_slot[s];
+        other_kernel[others++] = q;
       }
     }
   }
-  const auto ring = [&](int slot, int r) {
-    return in.rings + (static_cast<ptrdiff_t>(slot) * kDlgmdRingRows + (r + kDlgmdRingRows) % kDlgmdRingRows) * count;
-  };
-  const float* zero = in.rings + static_cast<ptrdiff_t>(kDlgmdSlots) * kDlgmdRingRows * count;
-  // (A loop, not a lambda: a lambda does not inherit its function's target and would run baseline code.)
-  for (int r = -kR; r < kR; ++r) {
-    for (int s = 0; s < slots; ++s) {
-      const int q = slot_kernel[s];
-      horizontal_row(slot_mask[s], in.abs[q] + layout.row(r), ring(s, r), count, in.kernels[q].h);
-    }
+  unsigned with_taps[3] = {};
+  for (int q = 0; q < 3; ++q) {
+    for (int d = 0; d <= kR; ++d) with_taps[q] |= slot_of[q][d] >= 0 ? 1U << d : 0U;
   }
-  // D2-D4 row by row, to whole vectors past each row's end: E, the near and far sums, I = near + far and
-  // S = max(0, E - I), each kernel's sum as the reference adds it.
-  for (int y = 0; y < h; ++y) {
-    for (int s = 0; s < slots; ++s) {
-      const int q = slot_kernel[s];
-      horizontal_row(slot_mask[s], in.abs[q] + layout.row(y + kR), ring(s, y + kR), count, in.kernels[q].h);
-    }
-    VerticalRows vr[3];
-    for (int q = 0; q < 3; ++q) {
-      for (int d = 0; d <= kR; ++d) {
-        const int slot = slot_of[q][d];
-        vr[q].v[d] = slot < 0 ? 0.0f : in.kernels[q].v[d];
-        if (d == 0) {
-          vr[q].rows[0] = slot < 0 ? zero : ring(slot, y);
-        } else {
-          vr[q].rows[2 * d - 1] = slot < 0 ? zero : ring(slot, y - d);
-          vr[q].rows[2 * d] = slot < 0 ? zero : ring(slot, y + d);
-        }
-      }
-    }
-    float* __restrict s_row = in.s_plane + layout.row(y);
-    float* __restrict i_row = in.i_plane + layout.row(y);
-    LGMD_MODEL_IVDEP
-    for (ptrdiff_t x = 0; x < count; ++x) s_row[x] = vertical_at(vr[0].rows, vr[0].v, x);
-    LGMD_MODEL_IVDEP
-    for (ptrdiff_t x = 0; x < count; ++x) i_row[x] = vertical_at(vr[1].rows, vr[1].v, x);
-    LGMD_MODEL_IVDEP
-    for (ptrdiff_t x = 0; x < count; ++x) {
-      const float inh = i_row[x] + vertical_at(vr[2].rows, vr[2].v, x);
-      i_row[x] = inh;
-      s_row[x] = std::max(0.0f, s_row[x] - inh);
-    }
-    // The cells between this row and the next are Ce's zero padding (S there is not 0: E spreads into them).
-    std::fill(s_row + w, s_row + w + kR, 0.0f);
-  }
-  // The last row's run past its end wrote the margin rows below: zero again.
-  std::fill(in.s_plane + layout.row(h - 1) + w, in.s_plane + layout.row(h - 1) + count, 0.0f);
-  // D5: Ce (the paper's row sums), G = S * Ce and G~, with the maps; K and its halves as latency_sums adds them.
+  // The frame in bands of rows (all of it at 99 x 72; dlgmd_band_rows): a slot's buffer holds H of the band's
+  // input rows y0 - 3 to y1 + 2 as one run of the padded plane's layout (rows `stride` apart, the cells between
+  // and past the rows computed from their own neighbourhoods as the planes' runs are), made in one pass per slot
+  // group; then each kernel's vertical sums over the band's rows in one pass. S of a band's last row is final
+  // only once the next band has run (its run past the end reads rows not yet made), so D5 trails by a row.
+  const ptrdiff_t stride = layout.stride;
+  const int band = dlgmd_band_rows(layout);
+  const ptrdiff_t slot_floats = dlgmd_slot_floats(layout);
   const int half = w / 2;
   const bool odd = (w % 2) != 0;
   const float threshold = in.threshold;
-  const ptrdiff_t stride = layout.stride;
   Lanes l;
   Lanes r;
   double mid = 0.0;
-  for (int y = 0; y < h; ++y) {
-    const float* __restrict sp = in.s_plane + layout.row(y);
-    const float* __restrict ip = in.i_plane + layout.row(y);
-    float* __restrict s = in.s + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict inh = in.inh + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict ce = in.ce + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict g = in.g + static_cast<ptrdiff_t>(y) * w;
-    LGMD_MODEL_IVDEP
-    for (int x = 0; x < w; ++x) {
-      const float above = (sp[x - stride - 1] + sp[x - stride]) + sp[x - stride + 1];
-      const float at = (sp[x - 1] + sp[x]) + sp[x + 1];
-      const float below = (sp[x + stride - 1] + sp[x + stride]) + sp[x + stride + 1];
-      const float value = grouping_coefficient_of(above, at, below);
-      const float v = sp[x] * value;
-      s[x] = sp[x];
-      inh[x] = ip[x];
-      ce[x] = value;
-      g[x] = v >= threshold && v > 0.0f ? std::min(v, 1.0f) : 0.0f;
+  int done = 0;  // rows of D5 made
+  for (int y0 = 0; y0 < h; y0 += band) {
+    const int y1 = std::min(y0 + band, h);
+    const ptrdiff_t in_run = static_cast<ptrdiff_t>(y1 - y0 + 2 * kR - 1) * stride + count;
+    const ptrdiff_t out_run = static_cast<ptrdiff_t>(y1 - y0 - 1) * stride + count;
+    const ptrdiff_t first = layout.row(y0 - kR);
+    for (int q = 0; q < 3; ++q) {
+      if (suffix_stores[q] == 0) continue;
+      float* out[4] = {};
+      for (int lo = 0; lo <= kR; ++lo) {
+        if (((suffix_stores[q] >> lo) & 1U) != 0) out[lo] = in.rings + suffix_slot[q][lo] * slot_floats;
+      }
+      dlgmd_horizontal_for_cpu(0xFU, suffix_stores[q], in.abs[q] + first, out, in_run, in.kernels[q].h);
     }
-    l.add(g, 0, half);
-    r.add(g, odd ? half + 1 : half, w);
-    if (odd) {
-      mid += static_cast<double>(std::fabs(g[half]));
+    for (int o = 0; o < others; ++o) {
+      float* out[4] = {};
+      out[std::countr_zero(other_mask[o])] = in.rings + other_slot[o] * slot_floats;
+      dlgmd_horizontal_for_cpu(other_mask[o], other_mask[o] & (0U - other_mask[o]), in.abs[other_kernel[o]] + first,
+                               out, in_run, in.kernels[other_kernel[o]].h);
     }
+    // D2-D4 of the band's rows: E, the near and far sums, I = near + far and S = max(0, E - I), each kernel's sum
+    // as the reference adds it. Output row y0 + k reads buffer rows k + 3 -+ d.
+    VerticalRows vr[3];
+    for (int q = 0; q < 3; ++q) {
+      for (int d = 0; d <= kR; ++d) {
+        const float* buffer = in.rings + std::max(slot_of[q][d], 0) * slot_floats;  // unread without taps
+        vr[q].v[d] = in.kernels[q].v[d];
+        if (d == 0) {
+          vr[q].rows[0] = buffer + kR * stride;
+        } else {
+          vr[q].rows[2 * d - 1] = buffer + (kR - d) * stride;
+          vr[q].rows[2 * d] = buffer + (kR + d) * stride;
+        }
+      }
+    }
+    float* s_run = in.s_plane + layout.row(y0);
+    float* i_run = in.i_plane + layout.row(y0);
+    dlgmd_vertical_for_cpu(0, with_taps[0], vr[0].rows, vr[0].v, s_run, i_run, out_run);
+    dlgmd_vertical_for_cpu(1, with_taps[1], vr[1].rows, vr[1].v, s_run, i_run, out_run);
+    dlgmd_vertical_for_cpu(2, with_taps[2], vr[2].rows, vr[2].v, s_run, i_run, out_run);
+    // The cells between rows are Ce's zero padding (S there is not 0: E spreads into them).
+    for (int y = y0; y < y1; ++y) std::fill(in.s_plane + layout.row(y) + w, in.s_plane + layout.row(y) + w + kR, 0.0f);
+    if (y1 == h) {
+      // The last row's run past its end wrote the margin rows below: zero again.
+      std::fill(in.s_plane + layout.row(h - 1) + w, in.s_plane + layout.row(h - 1) + count, 0.0f);
+    }
+    const int ready = y1 == h ? h : y1 - 1;
+    // D5 of the rows whose S neighbours are final: Ce (the paper's row sums), G = S * Ce and G~, with the maps; K
+    // and its halves as latency_sums adds them.
+    for (int y = done; y < ready; ++y) {
+      const float* __restrict sp = in.s_plane + layout.row(y);
+      const float* __restrict ip = in.i_plane + layout.row(y);
+      float* __restrict s = in.s + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict inh = in.inh + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict ce = in.ce + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict g = in.g + static_cast<ptrdiff_t>(y) * w;
+      LGMD_MODEL_IVDEP
+      for (int x = 0; x < w; ++x) {
+        const float above = (sp[x - stride - 1] + sp[x - stride]) + sp[x - stride + 1];
+        const float at = (sp[x - 1] + sp[x]) + sp[x + 1];
+        const float below = (sp[x + stride - 1] + sp[x + stride]) + sp[x + stride + 1];
+        const float value = grouping_coefficient_of(above, at, below);
+        const float v = sp[x] * value;
+        s[x] = sp[x];
+        inh[x] = ip[x];
+        ce[x] = value;
+        g[x] = v >= threshold && v > 0.0f ? std::min(v, 1.0f) : 0.0f;
+      }
+      l.add(g, 0, half);
+      r.add(g, odd ? half + 1 : half, w);
+      if (odd) {
+        mid += static_cast<double>(std::fabs(g[half]));
+      }
+    }
+    done = ready;
   }
   const double lt = l.total();
   const double rt = r.total();
@@ -570,32 +741,13 @@ LGMD_MODEL_INLINE void horn_residual_body(const float* __restrict radial, const 
 
 }  // namespace
 
-// One version per instruction set (GCC function multiversioning, resolved when the program loads), as the paper's
-// pass 1 (fast_pass.cpp); each inlines the same body, vectorised for its own instruction set. The versions are
-// internal and called through a plain function: a caller in another file would bind to the default version.
-#if defined(LGMD_X86_DISPATCH)
-#define LGMD_MODEL_VERSIONS(ret, name, params, ...)                                   \
-  namespace {                                                                         \
-  __attribute__((target("arch=x86-64-v4"))) ret name##_for_cpu params __VA_ARGS__     \
-      __attribute__((target("arch=x86-64-v3"))) ret name##_for_cpu params __VA_ARGS__ \
-      __attribute__((target("default"))) ret name##_for_cpu params __VA_ARGS__        \
-  }
-#else
-#define LGMD_MODEL_VERSIONS(ret, name, params, ...) \
-  namespace {                                       \
-  inline ret name##_for_cpu params __VA_ARGS__      \
-  }
-#endif
-
 // onoff_pass1's AVX-512 version runs the hand-written row kernel (model_avx512.hpp), which gives the same bits.
 #if defined(LGMD_X86_DISPATCH)
 namespace {
-__attribute__((target("arch=x86-64-v4"))) OnOffSums onoff_pass1_for_cpu(const FastLayout& layout,
-                                                                         const OnOffPass& in) {
+__attribute__((target("arch=x86-64-v4"))) OnOffSums onoff_pass1_for_cpu(const FastLayout& layout, const OnOffPass& in) {
   return onoff_pass1_body<true>(layout, in);
 }
-__attribute__((target("arch=x86-64-v3"))) OnOffSums onoff_pass1_for_cpu(const FastLayout& layout,
-                                                                         const OnOffPass& in) {
+__attribute__((target("arch=x86-64-v3"))) OnOffSums onoff_pass1_for_cpu(const FastLayout& layout, const OnOffPass& in) {
   return onoff_pass1_body<false>(layout, in);
 }
 __attribute__((target("default"))) OnOffSums onoff_pass1_for_cpu(const FastLayout& layout, const OnOffPass& in) {
@@ -637,8 +789,18 @@ void dlgmd_pass(const PaddedLayout& layout, const DlgmdPass& in, double& k, doub
   dlgmd_pass_for_cpu(layout, in, k, left, right);
 }
 
+int dlgmd_band_rows(const PaddedLayout& layout) {
+  // A band's buffers (kDlgmdSlots of them) within 2^18 floats, 1 MB: the L2 cache of the machines measured.
+  const auto rows = static_cast<int>((ptrdiff_t{1} << 18) / (kDlgmdSlots * layout.stride)) - 2 * kDlgmdRadius;
+  return std::max(1, std::min(std::max(rows, 8), layout.height));
+}
+
+std::ptrdiff_t dlgmd_slot_floats(const PaddedLayout& layout) {
+  return static_cast<ptrdiff_t>(dlgmd_band_rows(layout) + 2 * kDlgmdRadius) * layout.stride + layout.row_cells();
+}
+
 std::size_t dlgmd_ring_floats(const PaddedLayout& layout) {
-  return static_cast<std::size_t>(kDlgmdSlots * kDlgmdRingRows + 1) * static_cast<std::size_t>(layout.row_cells());
+  return static_cast<std::size_t>(kDlgmdSlots) * static_cast<std::size_t>(dlgmd_slot_floats(layout));
 }
 
 LGMD_MODEL_VERSIONS(HornSums, horn_pass, (Size size, const HornPass& in), { return horn_body(size, in); })

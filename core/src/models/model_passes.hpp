@@ -94,7 +94,7 @@ struct DlgmdPass {
   const float* p;                  ///< P_f, packed
   float* abs[3];                   ///< |P_f| / 255 (written), |P_{f-1}| / 255, |P_{f-2}| / 255: padded planes
   const SeparableKernel* kernels;  ///< the excitation (on abs[0]), near (abs[1]) and far (abs[2]) kernels
-  float* rings;                    ///< dlgmd_ring_floats(layout) floats: the kernels' horizontal sums, 7 rows
+  float* rings;                    ///< dlgmd_ring_floats(layout) floats: the kernels' horizontal sums per band
   float* i_plane;                  ///< I_f, padded (scratch)
   float* s_plane;                  ///< S_f, padded (Ce reads it)
   float* inh;                      ///< receives the maps i, s, ce and g (packed)
@@ -104,7 +104,11 @@ struct DlgmdPass {
   float threshold;  ///< T_G,f
 };
 
-/// Floats of DlgmdPass::rings for frames of `layout`.
+/// Rows per band of the fast pass, and the floats of one slot's buffer of horizontal sums (a band's rows and the
+/// 3 above and below, as a run of `layout`).
+int dlgmd_band_rows(const PaddedLayout& layout);
+std::ptrdiff_t dlgmd_slot_floats(const PaddedLayout& layout);
+/// Floats of DlgmdPass::rings for frames of `layout`: kDlgmdSlots slot buffers.
 std::size_t dlgmd_ring_floats(const PaddedLayout& layout);
 
 /// D1-D5: |P_f|, E, I, S, Ce and G~ as DlgmdDetector's reference loops compute them, and K = sum G~ with its halves

@@ -23,8 +23,8 @@ struct Tap {
 };
 /// A D-LGMD kernel over the 7 x 7 in separable form (docs/models/dlgmd.md, "Choices"): out(x, y) = sum over the
 /// rows d = 0..3 with mask[d] != 0 of v[d] * (H_d(x, y - d) + H_d(x, y + d)) (d = 0: H_0(x, y) once), where
-/// H_d(x, y) = sum over the j = 0..3 in mask[d] (bit j) of h[j] * (in(x - j, y) + in(x + j, y)) (j = 0: in(x, y)
-/// once), each sum in that order; cells outside the frame are 0.
+/// H_d(x, y) = sum over the j = 3..0 in mask[d] (bit j) of h[j] * (in(x - j, y) + in(x + j, y)) (j = 0: in(x, y)
+/// once), each sum in that order (from the outermost column in); cells outside the frame are 0.
 struct SeparableKernel {
   float h[4] = {};
   float v[4] = {};
