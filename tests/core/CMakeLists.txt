@@ -16,8 +16,14 @@ foreach(arch x86-64 x86-64-v3)
   if(TARGET lgmd_core_${id})
     lgmd_add_test(core_fast_path_tests_${id} SOURCES fast_path_test.cpp rounding_bound_test.cpp halves_test.cpp LIBS lgmd_core_${id}
                   DEFINES LGMD_TEST_ARCH="${arch}" PREFIX "${arch}/")
+    lgmd_add_test(core_model_kernel_tests_${id} SOURCES model_kernels_test.cpp LIBS lgmd_core_${id}
+                  DEFINES LGMD_TEST_ARCH="${arch}" PREFIX "${arch}/")
+    target_include_directories(core_model_kernel_tests_${id} PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
   endif()
 endforeach()
+# The models' fast kernels on random inputs against the loops they stand for.
+lgmd_add_test(core_model_kernel_tests SOURCES model_kernels_test.cpp LIBS lgmd_core)
+target_include_directories(core_model_kernel_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # The models' fast paths against their reference loops, on generated frames and on the clips (read through io/).
 if(TARGET lgmd_io)
   lgmd_add_test(core_model_fast_path_tests SOURCES model_fast_path_test.cpp LIBS lgmd_core lgmd_io)

@@ -124,6 +124,27 @@ LGMD_AVX512 void onoff_rows(const float* on, const float* on_prev, const float* 
   }
 }
 
+LGMD_AVX512 std::uint32_t photoreceptor_row(const std::uint8_t* in, float* luma, const float* luma_prev, float* p,
+                                            ptrdiff_t width, bool first) {
+  // 16 cells at a time, the row's last ones under a mask (GCC's loops ran them one by one). L and P are small
+  // integers, exact in float, so each cell's values are the portable loop's.
+  __m512i sum = _mm512_setzero_si512();
+  for (ptrdiff_t x = 0; x < width; x += 16) {
+    const ptrdiff_t left = width - x;
+    const auto m = static_cast<__mmask16>(left >= 16 ? 0xFFFFU : (1U << left) - 1U);
+    const __m512 l = _mm512_cvtepi32_ps(_mm512_cvtepu8_epi32(_mm_maskz_loadu_epi8(m, in + x)));
+    _mm512_mask_storeu_ps(luma + x, m, l);
+    if (first) {
+      _mm512_mask_storeu_ps(p + x, m, _mm512_setzero_ps());
+      continue;
+    }
+    const __m512 d = _mm512_sub_ps(l, _mm512_maskz_loadu_ps(m, luma_prev + x));
+    _mm512_mask_storeu_ps(p + x, m, d);
+    sum = _mm512_add_epi32(sum, _mm512_cvttps_epi32(_mm512_abs_ps(d)));  // masked-off lanes: |0 - 0| = 0
+  }
+  return static_cast<std::uint32_t>(_mm512_reduce_add_epi32(sum));
+}
+
 }  // namespace lgmd::detail::avx512
 
 #endif

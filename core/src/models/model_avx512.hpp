@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "../avx512_kernels.hpp"
 
@@ -17,6 +18,12 @@ namespace lgmd::detail::avx512 {
 void onoff_rows(const float* on, const float* on_prev, const float* off, const float* off_prev, std::ptrdiff_t stride,
                 std::ptrdiff_t count, int rows, const float* now, const float* before, float w_on, float w_off,
                 float w_onoff, float* s_plane, float* inh_plane);
+
+/// The models' photoreceptors for one row of `width` cells (photoreceptor_body in model_passes.cpp): L = the
+/// bytes at `in` (pixel stride 1) into `luma`, P = L - L_prev into p unless `first` (then 0); returns sum |P| (an
+/// exact integer). Reads and writes nothing past the row.
+std::uint32_t photoreceptor_row(const std::uint8_t* in, float* luma, const float* luma_prev, float* p,
+                                std::ptrdiff_t width, bool first);
 
 }  // namespace lgmd::detail::avx512
 #endif

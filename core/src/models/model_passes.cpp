@@ -19,12 +19,14 @@
 
 #if defined(__GNUC__)
 #define LGMD_MODEL_INLINE inline __attribute__((always_inline))
+#define LGMD_MODEL_LAMBDA __attribute__((always_inline))
 #define LGMD_MODEL_UNROLL _Pragma("GCC unroll 16")
 // The row loops read many rows of the same planes and write others; without this GCC gives up on the run-time
 // alias checks it would need (more than its limit of 10) and leaves them scalar.
 #define LGMD_MODEL_IVDEP _Pragma("GCC ivdep")
 #else
 #define LGMD_MODEL_INLINE inline
+#define LGMD_MODEL_LAMBDA
 #define LGMD_MODEL_UNROLL
 #define LGMD_MODEL_IVDEP
 #endif
@@ -115,50 +117,34 @@ LGMD_MODEL_INLINE OnOffSums onoff_pass1_body(const FastLayout& layout, const OnO
   const Weights3 now(in.now);
   const Weights3 before(in.before);
   const float dc = in.dc;
-  // O2 for the whole frame first: I of row y reads ON_f and OFF_f of row y + 1.
-  for (int y = 0; y < h; ++y) {
-    const float* __restrict p = in.p + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict on = in.on + layout.row(y);
-    float* __restrict off = in.off + layout.row(y);
-    const float* __restrict on_prev = in.on_prev + layout.row(y);
-    const float* __restrict off_prev = in.off_prev + layout.row(y);
-    for (int x = 0; x < w; ++x) {
-      on[x] = std::max(p[x], 0.0f) + dc * on_prev[x];
-      off[x] = std::max(-p[x], 0.0f) + dc * off_prev[x];
-    }
-  }
-  // O3-O5 row by row, each to whole vectors past its end (FastLayout::row_cells), as the paper's fast path runs
-  // its rows: a cell there is the next row's (or a padding cell's) computed from its own neighbourhood, since the
-  // taps are the same offsets in the padded planes, so it is right, and rewritten with the same value when its row
-  // comes. Where ON and OFF are 0 (the cells between rows, the rows below the frame), S = max(0, 0 - w I) = +0:
-  // the planes' zero padding for Ce stays zero.
   const ptrdiff_t count = layout.row_cells();
   const float w_on = in.w_on;
   const float w_off = in.w_off;
   const float w_onoff = in.w_onoff;
-#if defined(LGMD_AVX512_KERNELS)
-  if constexpr (kAvx512) {
-    for (int y = 0; y < h; y += 4) {
-      const ptrdiff_t r = layout.row(y);
-      avx512::onoff_rows(in.on + r, in.on_prev + r, in.off + r, in.off_prev + r, stride, count, std::min(4, h - y),
-                         in.now, in.before, w_on, w_off, w_onoff, in.s_plane + r, in.inh_plane + r);
+  // The frame goes in blocks of 4 rows, each pass of a block while the rows it reads are in the L1 cache: O2 of
+  // the rows O3 reads next, O3-O5 of the block, then O6 of the block before (it reads S one row below).
+  int ranges = 0;
+  std::int32_t max_ce_bits = 0;
+  // (The lambdas are inlined: one left as a call would not inherit the version's target and would run baseline.)
+  const auto o2_rows = [&](int y0, int y1) LGMD_MODEL_LAMBDA {
+    for (int y = y0; y < y1; ++y) {
+      const float* __restrict p = in.p + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict on = in.on + layout.row(y);
+      float* __restrict off = in.off + layout.row(y);
+      const float* __restrict on_prev = in.on_prev + layout.row(y);
+      const float* __restrict off_prev = in.off_prev + layout.row(y);
+      for (int x = 0; x < w; ++x) {
+        on[x] = std::max(p[x], 0.0f) + dc * on_prev[x];
+        off[x] = std::max(-p[x], 0.0f) + dc * off_prev[x];
+      }
     }
-  }
-#endif
-  if constexpr (!kAvx512) {
-    for (int y = 0; y < h; ++y) {
-      const ptrdiff_t r = layout.row(y);
-      onoff_row(in.on + r, in.on_prev + r, in.off + r, in.off_prev + r, stride, count, now, before, w_on, w_off,
-                w_onoff, in.s_plane + r, in.inh_plane + r);
-    }
-  }
+  };
   // O6 up to the product: Ce from S's row sums (zero padding) and S * Ce, to whole vectors past each row's end as
-  // above (the cells between rows get S = 0, so their products are 0, as fast_pass2 needs), with the largest
+  // O3-O5 runs (the cells between rows get S = 0, so their products are 0, as fast_pass2 needs), with the largest
   // product of each 4-row block (over the cells past the rows too: still an upper bound). S, Ce and the products
   // are never negative, so their bits order like their values and the maxima are integer maxima, which vectorise.
-  int ranges = 0;
-  for (int y0 = 0; y0 < h; y0 += 4) {
-    const int y1 = std::min(y0 + 4, h);
+  // Then the maps s, i and ce (packed), and max |Ce| over the frame's own cells.
+  const auto o6_rows = [&](int y0, int y1) LGMD_MODEL_LAMBDA {
     std::int32_t max_product_bits = 0;
     for (int y = y0; y < y1; ++y) {
       const float* __restrict s = in.s_plane + layout.row(y);
@@ -177,29 +163,48 @@ LGMD_MODEL_INLINE OnOffSums onoff_pass1_body(const FastLayout& layout, const OnO
         product_bits = std::max(product_bits, std::bit_cast<std::int32_t>(g));
       }
       max_product_bits = std::max(max_product_bits, product_bits);
+      const float* __restrict i_row = in.inh_plane + layout.row(y);
+      float* __restrict s_map = in.s + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict i_map = in.inh + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict ce_map = in.ce + static_cast<ptrdiff_t>(y) * w;
+      std::int32_t ce_bits = 0;
+      LGMD_MODEL_IVDEP
+      for (int x = 0; x < w; ++x) {
+        s_map[x] = s[x];
+        i_map[x] = i_row[x];
+        ce_map[x] = ce[x];
+        ce_bits = std::max(ce_bits, std::bit_cast<std::int32_t>(ce[x]));
+      }
+      max_ce_bits = std::max(max_ce_bits, ce_bits);
     }
     in.ranges[ranges++] = ProductRange{y0, y1, max_product_bits};
-  }
-  // The maps s, i and ce (packed), and max |Ce| over the frame's own cells.
-  std::int32_t max_ce_bits = 0;
-  for (int y = 0; y < h; ++y) {
-    const ptrdiff_t r = layout.row(y);
-    const float* __restrict s_row = in.s_plane + r;
-    const float* __restrict i_row = in.inh_plane + r;
-    const float* __restrict ce_row = in.ce_plane + r;
-    float* __restrict s = in.s + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict inh = in.inh + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict ce = in.ce + static_cast<ptrdiff_t>(y) * w;
-    std::int32_t ce_bits = 0;
-    LGMD_MODEL_IVDEP
-    for (int x = 0; x < w; ++x) {
-      s[x] = s_row[x];
-      inh[x] = i_row[x];
-      ce[x] = ce_row[x];
-      ce_bits = std::max(ce_bits, std::bit_cast<std::int32_t>(ce_row[x]));
+  };
+  o2_rows(0, std::min(1, h));
+  for (int y0 = 0; y0 < h; y0 += 4) {
+    const int y1 = std::min(y0 + 4, h);
+    o2_rows(y0 + 1, std::min(y1 + 1, h));
+    // O3-O5 of the block, each row to whole vectors past its end (FastLayout::row_cells), as the paper's fast
+    // path runs its rows: a cell there is the next row's (or a padding cell's) computed from its own
+    // neighbourhood, since the taps are the same offsets in the padded planes, so it is right, and rewritten with
+    // the same value when its row comes. Where ON and OFF are 0 (the cells between rows, the rows below the
+    // frame), S = max(0, 0 - w I) = +0: the planes' zero padding for Ce stays zero.
+#if defined(LGMD_AVX512_KERNELS)
+    if constexpr (kAvx512) {
+      const ptrdiff_t r = layout.row(y0);
+      avx512::onoff_rows(in.on + r, in.on_prev + r, in.off + r, in.off_prev + r, stride, count, y1 - y0, in.now,
+                         in.before, w_on, w_off, w_onoff, in.s_plane + r, in.inh_plane + r);
     }
-    max_ce_bits = std::max(max_ce_bits, ce_bits);
+#endif
+    if constexpr (!kAvx512) {
+      for (int y = y0; y < y1; ++y) {
+        const ptrdiff_t r = layout.row(y);
+        onoff_row(in.on + r, in.on_prev + r, in.off + r, in.off_prev + r, stride, count, now, before, w_on, w_off,
+                  w_onoff, in.s_plane + r, in.inh_plane + r);
+      }
+    }
+    if (y0 > 0) o6_rows(y0 - 4, y0);
   }
+  o6_rows((h - 1) / 4 * 4, h);
   return OnOffSums{std::bit_cast<float>(max_ce_bits), ranges};
 }
 
@@ -242,20 +247,26 @@ class Lanes {
   double lane_[kCount] = {};
 };
 
-LGMD_MODEL_INLINE void latency_sums_body(float* g, float* g_prev, Size size, float alpha, double& k, double& left,
-                                         double& right) {
-  const int w = size.width;
+// The adaptive model's threshold and latency in one pass: threshold_body's G~, then the latency's update and the sums
+// (model_passes.hpp), cell for cell the reference's operations.
+LGMD_MODEL_INLINE void threshold_latency_body(const FastLayout& layout, const float* product, float inv_omega,
+                                              float t_de, float* g, float* g_prev, float alpha, double& k, double& left,
+                                              double& right) {
+  const int w = layout.width;
   const int half = w / 2;
   const bool odd = (w % 2) != 0;
   const float rest = 1.0f - alpha;
   Lanes l;
   Lanes r;
   double mid = 0.0;
-  for (int y = 0; y < size.height; ++y) {
+  for (int y = 0; y < layout.height; ++y) {
+    const float* __restrict in = product + layout.row(y);
     float* __restrict row = g + static_cast<ptrdiff_t>(y) * w;
     float* __restrict prev = g_prev + static_cast<ptrdiff_t>(y) * w;
     for (int x = 0; x < w; ++x) {
-      const float v = alpha * row[x] + rest * prev[x];
+      const float p = in[x] * inv_omega;
+      const float kept = p >= t_de ? p : 0.0f;
+      const float v = alpha * kept + rest * prev[x];
       row[x] = v;
       prev[x] = v;
     }
@@ -608,7 +619,7 @@ LGMD_MODEL_INLINE void dlgmd_body(const PaddedLayout& layout, const DlgmdPass& i
     }
     const int ready = y1 == h ? h : y1 - 1;
     // D5 of the rows whose S neighbours are final: Ce (the paper's row sums), G = S * Ce and G~, with the maps; K
-    // and its halves as latency_sums adds them.
+    // and its halves as threshold_latency_sums adds them.
     for (int y = done; y < ready; ++y) {
       const float* __restrict sp = in.s_plane + layout.row(y);
       const float* __restrict ip = in.i_plane + layout.row(y);
@@ -769,13 +780,44 @@ inline OnOffSums onoff_pass1_for_cpu(const FastLayout& layout, const OnOffPass& 
 LGMD_MODEL_VERSIONS(void, threshold_products,
                     (const FastLayout& layout, const float* product, float inv_omega, float t_de, float* g),
                     { threshold_body(layout, product, inv_omega, t_de, g); })
-LGMD_MODEL_VERSIONS(void, latency_sums,
-                    (float* g, float* g_prev, Size size, float alpha, double& k, double& left, double& right),
-                    { latency_sums_body(g, g_prev, size, alpha, k, left, right); })
+LGMD_MODEL_VERSIONS(void, threshold_latency_sums,
+                    (const FastLayout& layout, const float* product, float inv_omega, float t_de, float* g,
+                     float* g_prev, float alpha, double& k, double& left, double& right),
+                    { threshold_latency_body(layout, product, inv_omega, t_de, g, g_prev, alpha, k, left, right); })
 
+// photoreceptor's AVX-512 version runs its rows through model_avx512.hpp's kernel where pixels are packed.
+#if defined(LGMD_X86_DISPATCH)
+namespace {
+__attribute__((target("arch=x86-64-v4"))) std::uint64_t photoreceptor_for_cpu(const FrameView& frame, float* luma,
+                                                                              const float* luma_prev, float* p,
+                                                                              bool first) {
+  if (frame.pixel_stride != 1) {
+    return photoreceptor_body(frame, luma, luma_prev, p, first);
+  }
+  const int w = frame.size.width;
+  std::uint64_t abs_sum = 0;
+  for (int y = 0; y < frame.size.height; ++y) {
+    const ptrdiff_t at = static_cast<ptrdiff_t>(y) * w;
+    abs_sum += avx512::photoreceptor_row(frame.data + static_cast<ptrdiff_t>(y) * frame.row_pitch, luma + at,
+                                         luma_prev + at, p + at, w, first);
+  }
+  return abs_sum;
+}
+__attribute__((target("arch=x86-64-v3"))) std::uint64_t photoreceptor_for_cpu(const FrameView& frame, float* luma,
+                                                                              const float* luma_prev, float* p,
+                                                                              bool first) {
+  return photoreceptor_body(frame, luma, luma_prev, p, first);
+}
+__attribute__((target("default"))) std::uint64_t photoreceptor_for_cpu(const FrameView& frame, float* luma,
+                                                                       const float* luma_prev, float* p, bool first) {
+  return photoreceptor_body(frame, luma, luma_prev, p, first);
+}
+}  // namespace
+#else
 LGMD_MODEL_VERSIONS(std::uint64_t, photoreceptor,
                     (const FrameView& frame, float* luma, const float* luma_prev, float* p, bool first),
                     { return photoreceptor_body(frame, luma, luma_prev, p, first); })
+#endif
 
 std::uint64_t photoreceptor(const FrameView& frame, float* luma, const float* luma_prev, float* p, bool first) {
   return photoreceptor_for_cpu(frame, luma, luma_prev, p, first);
@@ -823,8 +865,9 @@ void threshold_products(const FastLayout& layout, const float* product, float in
   threshold_products_for_cpu(layout, product, inv_omega, t_de, g);
 }
 
-void latency_sums(float* g, float* g_prev, Size size, float alpha, double& k, double& left, double& right) {
-  latency_sums_for_cpu(g, g_prev, size, alpha, k, left, right);
+void threshold_latency_sums(const FastLayout& layout, const float* product, float inv_omega, float t_de, float* g,
+                            float* g_prev, float alpha, double& k, double& left, double& right) {
+  threshold_latency_sums_for_cpu(layout, product, inv_omega, t_de, g, g_prev, alpha, k, left, right);
 }
 
 }  // namespace lgmd::detail

@@ -54,11 +54,13 @@ OnOffSums onoff_pass1(const FastLayout& layout, const OnOffPass& in);
 /// The map g = G~: G = product * inv_omega where G >= t_de, else 0 (packed), as the reference thresholds it.
 void threshold_products(const FastLayout& layout, const float* product, float inv_omega, float t_de, float* g);
 
-/// The adaptive model's latency (docs/models/adaptive.md A2) on the packed map g: g = alpha * g + (1 - alpha) *
-/// g_prev, then g_prev = g; and K = sum |g| with its halves (the middle column of an odd width half to each), added
-/// in a fixed order that vectorises: 16 partial sums per half, cell x0 + 16 i + j of every row into sum j, then
-/// those in a fixed tree. The reference's in-order sums differ by rounding only (docs/models/adaptive.md).
-void latency_sums(float* g, float* g_prev, Size size, float alpha, double& k, double& left, double& right);
+/// The adaptive model's G~ and latency (docs/models/adaptive.md A2) in one pass: g = product * inv_omega where
+/// that is >= t_de, else 0 (packed, as threshold_products makes it), then g = alpha * g + (1 - alpha) * g_prev and
+/// g_prev = g; and K = sum |g| with its halves (the middle column of an odd width half to each), added in a fixed
+/// order that vectorises: 16 partial sums per half, cell x0 + 16 i + j of every row into sum j, then those in a
+/// fixed tree. The reference's in-order sums differ by rounding only (docs/models/adaptive.md).
+void threshold_latency_sums(const FastLayout& layout, const float* product, float inv_omega, float t_de, float* g,
+                            float* g_prev, float alpha, double& k, double& left, double& right);
 
 }  // namespace lgmd::detail
 
@@ -112,7 +114,7 @@ std::ptrdiff_t dlgmd_slot_floats(const PaddedLayout& layout);
 std::size_t dlgmd_ring_floats(const PaddedLayout& layout);
 
 /// D1-D5: |P_f|, E, I, S, Ce and G~ as DlgmdDetector's reference loops compute them, and K = sum G~ with its halves
-/// added as latency_sums adds them (the caller checks that this order gives the reference's bits).
+/// added as threshold_latency_sums adds them (the caller checks that this order gives the reference's bits).
 void dlgmd_pass(const PaddedLayout& layout, const DlgmdPass& in, double& k, double& left, double& right);
 
 }  // namespace lgmd::detail
@@ -137,7 +139,7 @@ struct HornSums {
 };
 
 /// H2-H3 as HornDetector's reference loops compute each cell; the sums added in a fixed order that vectorises
-/// (16 partial sums per half, as latency_sums adds), not the reference's.
+/// (16 partial sums per half, as threshold_latency_sums adds), not the reference's.
 HornSums horn_pass(Size size, const HornPass& in);
 
 /// H4's residual map: g = float(c * G + E_t), as the reference computes it.

@@ -130,7 +130,7 @@ void OnOffDetector::output(Record& record, double k_sum) {
 
 // The fast path (core/src/models/model_passes.cpp): the same operations per cell as step_reference, on padded
 // planes; K and its halves as fast_pass2 and fast_halves add the paper's (the reference's bits), but for the
-// adaptive model, whose latency makes every cell count: there in latency_sums' fixed order.
+// adaptive model, whose latency makes every cell count: there in threshold_latency_sums' fixed order.
 Expected<Record> OnOffDetector::step_fast(const FrameView& frame) {
   const Params& prm = params_;
   const detail::FastLayout layout(size_);
@@ -164,13 +164,14 @@ Expected<Record> OnOffDetector::step_fast(const FrameView& frame) {
   const float inv_omega = 1.0f / detail::omega_of(sums.max_abs_ce, prm);
   const auto t_de = static_cast<float>(prm.T_de);
   float* g = layer(ModelLayer::g);
-  detail::threshold_products(layout, s_off_, inv_omega, t_de, g);
   double k_sum = 0.0;
   if (prm.model == Model::adaptive) {
-    // A2: the grouping layer's latency, shorter as F-bar rises.
+    // A2: the grouping layer's latency, shorter as F-bar rises (with the threshold, in one pass).
     const auto alpha = static_cast<float>(1.0 / (1.0 + prm.adapt_tau_e * b.sigma));
-    detail::latency_sums(g, g_prev_, size_, alpha, k_sum, record.K_left, record.K_right);
+    detail::threshold_latency_sums(layout, s_off_, inv_omega, t_de, g, g_prev_, alpha, k_sum, record.K_left,
+                                   record.K_right);
   } else {
+    detail::threshold_products(layout, s_off_, inv_omega, t_de, g);
     k_sum = detail::fast_pass2(layout, s_off_, ranges, sums.ranges, inv_omega, t_de);
     detail::fast_halves(layout, s_off_, ranges, sums.ranges, inv_omega, t_de, k_sum, record.K_left, record.K_right);
   }
