@@ -32,7 +32,8 @@ class RequiresArch : public testing::Environment {
 testing::Environment* const kRequiresArch = testing::AddGlobalTestEnvironment(new RequiresArch);
 #endif
 
-#if defined(LGMD_AVX512_KERNELS)
+// (The AVX-512 kernels exist in the dispatching core only, not in the builds for one instruction set.)
+#if defined(LGMD_AVX512_KERNELS) && !defined(LGMD_TEST_ARCH)
 // onoff_row's operations (model_passes.cpp) for one cell: I from +0 over the now taps on X_f then the before taps
 // on X_{f-1}, in kernel order, then S.
 struct OnOffCell {
