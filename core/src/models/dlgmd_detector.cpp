@@ -77,7 +77,7 @@ void DlgmdDetector::make_kernels() {
     excitation.h[d] = excitation.v[d] = static_cast<float>(e[d]);
     near.h[d] = far.h[d] = static_cast<float>(i[d]);
     near.v[d] = far.v[d] = static_cast<float>(p.dlgmd_a * i[d]);
-    excitation.mask[d] = 0xF;
+    excitation.mask[d] = 0xF;  // every row the same mask: one buffer on the fast path (detail::kDlgmdSlots)
     near.mask[d] = far.mask[d] = 0;
     // The rings by distance r = sqrt(j^2 + d^2): near on rho1 <= r < rho2, far on r >= rho2.
     for (int j = 0; j <= kRadius; ++j) {

@@ -87,9 +87,9 @@ struct PaddedLayout {
 };
 
 inline constexpr int kDlgmdRadius = 3;
-inline constexpr int kDlgmdRingRows = 2 * kDlgmdRadius + 1;
-/// Horizontal sums of the three kernels with distinct row masks (SeparableKernel): at most four each.
-inline constexpr int kDlgmdSlots = 12;
+/// Buffers of horizontal sums, one per distinct row mask of a kernel (SeparableKernel): the excitation's rows are
+/// all one mask, the near and far rings' at most four each.
+inline constexpr int kDlgmdSlots = 9;
 
 /// Inputs of the D-LGMD's fast pass (docs/models/dlgmd.md D1-D5) for one frame.
 struct DlgmdPass {

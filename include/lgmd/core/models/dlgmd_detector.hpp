@@ -10,7 +10,7 @@ namespace lgmd {
 /// except p.
 class DlgmdDetector : public ModelBase {
  public:
-  /// Floats of workspace needed for frames of `size` (about 17 maps of width * height).
+  /// Floats of workspace needed for frames of `size` (about 13 maps of width * height at 640 x 480, 23 at 99 x 72).
   static std::size_t workspace_floats(Size size);
   /// Checks the size and the parameters (model dlgmd), then builds a detector in its reset state that runs `path`
   /// (docs/models/dlgmd.md says how the two differ).
