@@ -15,17 +15,37 @@
 
 #include "../avx512_kernels.hpp"
 #include "../inhibition_kernel.hpp"
+#include "model_avx512.hpp"
 
 #if defined(__GNUC__)
 #define LGMD_MODEL_INLINE inline __attribute__((always_inline))
+#define LGMD_MODEL_LAMBDA __attribute__((always_inline))
 #define LGMD_MODEL_UNROLL _Pragma("GCC unroll 16")
 // The row loops read many rows of the same planes and write others; without this GCC gives up on the run-time
 // alias checks it would need (more than its limit of 10) and leaves them scalar.
 #define LGMD_MODEL_IVDEP _Pragma("GCC ivdep")
 #else
 #define LGMD_MODEL_INLINE inline
+#define LGMD_MODEL_LAMBDA
 #define LGMD_MODEL_UNROLL
 #define LGMD_MODEL_IVDEP
+#endif
+
+// One version per instruction set (GCC function multiversioning, resolved when the program loads), as the paper's
+// pass 1 (fast_pass.cpp); each inlines the same body, vectorised for its own instruction set. The versions are
+// internal and called through a plain function: a caller in another file would bind to the default version.
+#if defined(LGMD_X86_DISPATCH)
+#define LGMD_MODEL_VERSIONS(ret, name, params, ...)                                   \
+  namespace {                                                                         \
+  __attribute__((target("arch=x86-64-v4"))) ret name##_for_cpu params __VA_ARGS__     \
+      __attribute__((target("arch=x86-64-v3"))) ret name##_for_cpu params __VA_ARGS__ \
+      __attribute__((target("default"))) ret name##_for_cpu params __VA_ARGS__        \
+  }
+#else
+#define LGMD_MODEL_VERSIONS(ret, name, params, ...) \
+  namespace {                                       \
+  inline ret name##_for_cpu params __VA_ARGS__      \
+  }
 #endif
 
 namespace lgmd::detail {
@@ -89,6 +109,7 @@ LGMD_MODEL_INLINE void onoff_row(const float* on, const float* on_prev, const fl
   }
 }
 
+template <bool kAvx512>
 LGMD_MODEL_INLINE OnOffSums onoff_pass1_body(const FastLayout& layout, const OnOffPass& in) {
   const int w = layout.width;
   const int h = layout.height;
@@ -96,39 +117,34 @@ LGMD_MODEL_INLINE OnOffSums onoff_pass1_body(const FastLayout& layout, const OnO
   const Weights3 now(in.now);
   const Weights3 before(in.before);
   const float dc = in.dc;
-  // O2 for the whole frame first: I of row y reads ON_f and OFF_f of row y + 1.
-  for (int y = 0; y < h; ++y) {
-    const float* __restrict p = in.p + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict on = in.on + layout.row(y);
-    float* __restrict off = in.off + layout.row(y);
-    const float* __restrict on_prev = in.on_prev + layout.row(y);
-    const float* __restrict off_prev = in.off_prev + layout.row(y);
-    for (int x = 0; x < w; ++x) {
-      on[x] = std::max(p[x], 0.0f) + dc * on_prev[x];
-      off[x] = std::max(-p[x], 0.0f) + dc * off_prev[x];
-    }
-  }
-  // O3-O5 row by row, each to whole vectors past its end (FastLayout::row_cells), as the paper's fast path runs
-  // its rows: a cell there is the next row's (or a padding cell's) computed from its own neighbourhood, since the
-  // taps are the same offsets in the padded planes, so it is right, and rewritten with the same value when its row
-  // comes. Where ON and OFF are 0 (the cells between rows, the rows below the frame), S = max(0, 0 - w I) = +0:
-  // the planes' zero padding for Ce stays zero.
   const ptrdiff_t count = layout.row_cells();
   const float w_on = in.w_on;
   const float w_off = in.w_off;
   const float w_onoff = in.w_onoff;
-  for (int y = 0; y < h; ++y) {
-    const ptrdiff_t r = layout.row(y);
-    onoff_row(in.on + r, in.on_prev + r, in.off + r, in.off_prev + r, stride, count, now, before, w_on, w_off, w_onoff,
-              in.s_plane + r, in.inh_plane + r);
-  }
+  // The frame goes in blocks of 4 rows, each pass of a block while the rows it reads are in the L1 cache: O2 of
+  // the rows O3 reads next, O3-O5 of the block, then O6 of the block before (it reads S one row below).
+  int ranges = 0;
+  std::int32_t max_ce_bits = 0;
+  // (The lambdas are inlined: one left as a call would not inherit the version's target and would run baseline.)
+  const auto o2_rows = [&](int y0, int y1) LGMD_MODEL_LAMBDA {
+    for (int y = y0; y < y1; ++y) {
+      const float* __restrict p = in.p + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict on = in.on + layout.row(y);
+      float* __restrict off = in.off + layout.row(y);
+      const float* __restrict on_prev = in.on_prev + layout.row(y);
+      const float* __restrict off_prev = in.off_prev + layout.row(y);
+      for (int x = 0; x < w; ++x) {
+        on[x] = std::max(p[x], 0.0f) + dc * on_prev[x];
+        off[x] = std::max(-p[x], 0.0f) + dc * off_prev[x];
+      }
+    }
+  };
   // O6 up to the product: Ce from S's row sums (zero padding) and S * Ce, to whole vectors past each row's end as
-  // above (the cells between rows get S = 0, so their products are 0, as fast_pass2 needs), with the largest
+  // O3-O5 runs (the cells between rows get S = 0, so their products are 0, as fast_pass2 needs), with the largest
   // product of each 4-row block (over the cells past the rows too: still an upper bound). S, Ce and the products
   // are never negative, so their bits order like their values and the maxima are integer maxima, which vectorise.
-  int ranges = 0;
-  for (int y0 = 0; y0 < h; y0 += 4) {
-    const int y1 = std::min(y0 + 4, h);
+  // Then the maps s, i and ce (packed), and max |Ce| over the frame's own cells.
+  const auto o6_rows = [&](int y0, int y1) LGMD_MODEL_LAMBDA {
     std::int32_t max_product_bits = 0;
     for (int y = y0; y < y1; ++y) {
       const float* __restrict s = in.s_plane + layout.row(y);
@@ -147,29 +163,48 @@ LGMD_MODEL_INLINE OnOffSums onoff_pass1_body(const FastLayout& layout, const OnO
         product_bits = std::max(product_bits, std::bit_cast<std::int32_t>(g));
       }
       max_product_bits = std::max(max_product_bits, product_bits);
+      const float* __restrict i_row = in.inh_plane + layout.row(y);
+      float* __restrict s_map = in.s + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict i_map = in.inh + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict ce_map = in.ce + static_cast<ptrdiff_t>(y) * w;
+      std::int32_t ce_bits = 0;
+      LGMD_MODEL_IVDEP
+      for (int x = 0; x < w; ++x) {
+        s_map[x] = s[x];
+        i_map[x] = i_row[x];
+        ce_map[x] = ce[x];
+        ce_bits = std::max(ce_bits, std::bit_cast<std::int32_t>(ce[x]));
+      }
+      max_ce_bits = std::max(max_ce_bits, ce_bits);
     }
     in.ranges[ranges++] = ProductRange{y0, y1, max_product_bits};
-  }
-  // The maps s, i and ce (packed), and max |Ce| over the frame's own cells.
-  std::int32_t max_ce_bits = 0;
-  for (int y = 0; y < h; ++y) {
-    const ptrdiff_t r = layout.row(y);
-    const float* __restrict s_row = in.s_plane + r;
-    const float* __restrict i_row = in.inh_plane + r;
-    const float* __restrict ce_row = in.ce_plane + r;
-    float* __restrict s = in.s + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict inh = in.inh + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict ce = in.ce + static_cast<ptrdiff_t>(y) * w;
-    std::int32_t ce_bits = 0;
-    LGMD_MODEL_IVDEP
-    for (int x = 0; x < w; ++x) {
-      s[x] = s_row[x];
-      inh[x] = i_row[x];
-      ce[x] = ce_row[x];
-      ce_bits = std::max(ce_bits, std::bit_cast<std::int32_t>(ce_row[x]));
+  };
+  o2_rows(0, std::min(1, h));
+  for (int y0 = 0; y0 < h; y0 += 4) {
+    const int y1 = std::min(y0 + 4, h);
+    o2_rows(y0 + 1, std::min(y1 + 1, h));
+    // O3-O5 of the block, each row to whole vectors past its end (FastLayout::row_cells), as the paper's fast
+    // path runs its rows: a cell there is the next row's (or a padding cell's) computed from its own
+    // neighbourhood, since the taps are the same offsets in the padded planes, so it is right, and rewritten with
+    // the same value when its row comes. Where ON and OFF are 0 (the cells between rows, the rows below the
+    // frame), S = max(0, 0 - w I) = +0: the planes' zero padding for Ce stays zero.
+#if defined(LGMD_AVX512_KERNELS)
+    if constexpr (kAvx512) {
+      const ptrdiff_t r = layout.row(y0);
+      avx512::onoff_rows(in.on + r, in.on_prev + r, in.off + r, in.off_prev + r, stride, count, y1 - y0, in.now,
+                         in.before, w_on, w_off, w_onoff, in.s_plane + r, in.inh_plane + r);
     }
-    max_ce_bits = std::max(max_ce_bits, ce_bits);
+#endif
+    if constexpr (!kAvx512) {
+      for (int y = y0; y < y1; ++y) {
+        const ptrdiff_t r = layout.row(y);
+        onoff_row(in.on + r, in.on_prev + r, in.off + r, in.off_prev + r, stride, count, now, before, w_on, w_off,
+                  w_onoff, in.s_plane + r, in.inh_plane + r);
+      }
+    }
+    if (y0 > 0) o6_rows(y0 - 4, y0);
   }
+  o6_rows((h - 1) / 4 * 4, h);
   return OnOffSums{std::bit_cast<float>(max_ce_bits), ranges};
 }
 
@@ -212,20 +247,26 @@ class Lanes {
   double lane_[kCount] = {};
 };
 
-LGMD_MODEL_INLINE void latency_sums_body(float* g, float* g_prev, Size size, float alpha, double& k, double& left,
-                                         double& right) {
-  const int w = size.width;
+// The adaptive model's threshold and latency in one pass: threshold_body's G~, then the latency's update and the sums
+// (model_passes.hpp), cell for cell the reference's operations.
+LGMD_MODEL_INLINE void threshold_latency_body(const FastLayout& layout, const float* product, float inv_omega,
+                                              float t_de, float* g, float* g_prev, float alpha, double& k, double& left,
+                                              double& right) {
+  const int w = layout.width;
   const int half = w / 2;
   const bool odd = (w % 2) != 0;
   const float rest = 1.0f - alpha;
   Lanes l;
   Lanes r;
   double mid = 0.0;
-  for (int y = 0; y < size.height; ++y) {
+  for (int y = 0; y < layout.height; ++y) {
+    const float* __restrict in = product + layout.row(y);
     float* __restrict row = g + static_cast<ptrdiff_t>(y) * w;
     float* __restrict prev = g_prev + static_cast<ptrdiff_t>(y) * w;
     for (int x = 0; x < w; ++x) {
-      const float v = alpha * row[x] + rest * prev[x];
+      const float p = in[x] * inv_omega;
+      const float kept = p >= t_de ? p : 0.0f;
+      const float v = alpha * kept + rest * prev[x];
       row[x] = v;
       prev[x] = v;
     }
@@ -271,46 +312,194 @@ LGMD_MODEL_INLINE std::uint64_t photoreceptor_body(const FrameView& frame, float
   return abs_sum;
 }
 
-// 16 floats as one value (GCC's vector extension): each version below compiles it to its own registers (one
-// AVX-512 register, two AVX2 or four SSE ones; scalars elsewhere), which keeps a cell block's sums in registers
-// across a tap loop whose length is known only at run time.
-// (Loaded and stored with memcpy, which compiles to unaligned vector moves, and never passed to or returned from a
-// function, whose ABI for such types differs between the versions.)
-typedef float Vec16 __attribute__((vector_size(64)));
+// H of one row (SeparableKernel) over cells 0 to count - 1 of a padded row: the terms h_j (in(x - j) + in(x + j))
+// (j = 0: h_0 in(x)) of the j in kMask from j = 3 down, as the reference adds them (it starts from +0, which adds
+// nothing here: every term is a product of non-negative floats, never -0). After term j the sum so far goes to
+// out[j] if kStores has j, so the suffixes {lo..3} of one mask, which is what the far ring's rows are, come from one
+// pass.
+#define LGMD_DLGMD_TERM(j) ((j) == 0 ? h0 * in[x] : h##j * (in[x - (j)] + in[x + (j)]))
+template <unsigned kMask, unsigned kStores>
+LGMD_MODEL_INLINE void horizontal_row(const float* __restrict in, float* const (&out)[4], ptrdiff_t count,
+                                      const float (&h)[4]) {
+  constexpr int kTop = std::bit_width(kMask) - 1;
+  const float h0 = h[0];
+  const float h1 = h[1];
+  const float h2 = h[2];
+  const float h3 = h[3];
+  float* __restrict o0 = out[0];
+  float* __restrict o1 = out[1];
+  float* __restrict o2 = out[2];
+  float* __restrict o3 = out[3];
+  LGMD_MODEL_IVDEP
+  for (ptrdiff_t x = 0; x < count; ++x) {
+    float sum = kTop == 3   ? LGMD_DLGMD_TERM(3)
+                : kTop == 2 ? LGMD_DLGMD_TERM(2)
+                : kTop == 1 ? LGMD_DLGMD_TERM(1)
+                            : LGMD_DLGMD_TERM(0);
+    if constexpr ((kStores & 8U) != 0) o3[x] = sum;
+    if constexpr (kTop > 2 && (kMask & 4U) != 0) sum += LGMD_DLGMD_TERM(2);
+    if constexpr ((kStores & 4U) != 0) o2[x] = sum;
+    if constexpr (kTop > 1 && (kMask & 2U) != 0) sum += LGMD_DLGMD_TERM(1);
+    if constexpr ((kStores & 2U) != 0) o1[x] = sum;
+    if constexpr (kTop > 0 && (kMask & 1U) != 0) sum += LGMD_DLGMD_TERM(0);
+    if constexpr ((kStores & 1U) != 0) o0[x] = sum;
+  }
+}
+#undef LGMD_DLGMD_TERM
 
-// acc[j] += the 16 floats at taps[t] + x + 16 j for each tap t in order, for kBlocks blocks of 16 cells: the blocks'
-// sums are independent, so the adds of one tap overlap instead of waiting on each other.
-template <int kBlocks>
-LGMD_MODEL_INLINE void add_taps(Vec16 (&acc)[kBlocks], const float* const* taps, int count, ptrdiff_t x) {
-  for (int t = 0; t < count; ++t) {
-    const float* at = taps[t] + x;
-    LGMD_MODEL_UNROLL
-    for (int j = 0; j < kBlocks; ++j) {
-      Vec16 v;
-      std::memcpy(&v, at + 16 * j, sizeof v);
-      acc[j] += v;
+// One mask's H into out[lowest j of the mask].
+LGMD_MODEL_INLINE void horizontal_row(unsigned mask, const float* in, float* const (&out)[4], ptrdiff_t count,
+                                      const float (&h)[4]) {
+  switch (mask) {
+#define LGMD_MODEL_MASK(m) \
+  case m: horizontal_row<m, (m) & (0U - (m))>(in, out, count, h); break;
+    LGMD_MODEL_MASK(1)
+    LGMD_MODEL_MASK(2)
+    LGMD_MODEL_MASK(3)
+    LGMD_MODEL_MASK(4)
+    LGMD_MODEL_MASK(5)
+    LGMD_MODEL_MASK(6)
+    LGMD_MODEL_MASK(7)
+    LGMD_MODEL_MASK(8)
+    LGMD_MODEL_MASK(9)
+    LGMD_MODEL_MASK(10)
+    LGMD_MODEL_MASK(11)
+    LGMD_MODEL_MASK(12)
+    LGMD_MODEL_MASK(13)
+    LGMD_MODEL_MASK(14)
+    LGMD_MODEL_MASK(15)
+#undef LGMD_MODEL_MASK
+    default: break;
+  }
+}
+
+// The suffixes {lo..3} for the lo in `stores` in one pass, each into out[lo].
+LGMD_MODEL_INLINE void suffix_rows(unsigned stores, const float* in, float* const (&out)[4], ptrdiff_t count,
+                                   const float (&h)[4]) {
+  switch (stores) {
+#define LGMD_MODEL_STORES(m) \
+  case m: horizontal_row<0xFU & ~(((m) & (0U - (m))) - 1U), m>(in, out, count, h); break;
+    LGMD_MODEL_STORES(1)
+    LGMD_MODEL_STORES(2)
+    LGMD_MODEL_STORES(3)
+    LGMD_MODEL_STORES(4)
+    LGMD_MODEL_STORES(5)
+    LGMD_MODEL_STORES(6)
+    LGMD_MODEL_STORES(7)
+    LGMD_MODEL_STORES(8)
+    LGMD_MODEL_STORES(9)
+    LGMD_MODEL_STORES(10)
+    LGMD_MODEL_STORES(11)
+    LGMD_MODEL_STORES(12)
+    LGMD_MODEL_STORES(13)
+    LGMD_MODEL_STORES(14)
+    LGMD_MODEL_STORES(15)
+#undef LGMD_MODEL_STORES
+    default: break;
+  }
+}
+
+// One kernel's vertical sum over cells 0 to count - 1 (SeparableKernel): rows[0] is H_0 of the output row,
+// rows[2d - 1] and rows[2d] H_d of the rows d above and below, for the d in kRows (the rows with taps), in order of
+// d as the reference adds them. kKind 0 stores it to a; 1 to b; 2 adds it to b (I = near + far) and stores
+// max(0, a - I) to a (S).
+#define LGMD_DLGMD_ROW(d) \
+  ((d) == 0 ? v0 * r0[x] : (d) == 1 ? v1 * (r1[x] + r2[x]) : (d) == 2 ? v2 * (r3[x] + r4[x]) : v3 * (r5[x] + r6[x]))
+template <unsigned kRows, int kKind>
+LGMD_MODEL_INLINE void vertical_row(const float* const (&rows)[7], const float (&v)[4], float* __restrict a,
+                                    float* __restrict b, ptrdiff_t count) {
+  constexpr int kFirst = kRows == 0 ? 4 : std::countr_zero(kRows);
+  const float* __restrict r0 = rows[0];
+  const float* __restrict r1 = rows[1];
+  const float* __restrict r2 = rows[2];
+  const float* __restrict r3 = rows[3];
+  const float* __restrict r4 = rows[4];
+  const float* __restrict r5 = rows[5];
+  const float* __restrict r6 = rows[6];
+  const float v0 = v[0];
+  const float v1 = v[1];
+  const float v2 = v[2];
+  const float v3 = v[3];
+  LGMD_MODEL_IVDEP
+  for (ptrdiff_t x = 0; x < count; ++x) {
+    float sum = kFirst == 0   ? LGMD_DLGMD_ROW(0)
+                : kFirst == 1 ? LGMD_DLGMD_ROW(1)
+                : kFirst == 2 ? LGMD_DLGMD_ROW(2)
+                : kFirst == 3 ? LGMD_DLGMD_ROW(3)
+                              : 0.0f;
+    if constexpr (kFirst < 1 && (kRows & 2U) != 0) sum += LGMD_DLGMD_ROW(1);
+    if constexpr (kFirst < 2 && (kRows & 4U) != 0) sum += LGMD_DLGMD_ROW(2);
+    if constexpr (kFirst < 3 && (kRows & 8U) != 0) sum += LGMD_DLGMD_ROW(3);
+    if constexpr (kKind == 0) {
+      a[x] = sum;
+    } else if constexpr (kKind == 1) {
+      b[x] = sum;
+    } else {
+      const float inh = b[x] + sum;
+      b[x] = inh;
+      a[x] = std::max(0.0f, a[x] - inh);
     }
   }
 }
+#undef LGMD_DLGMD_ROW
 
-// D2-D4 for kBlocks blocks of 16 cells from x: E, I and S = max(0, E - I) into the padded rows.
-template <int kBlocks>
-LGMD_MODEL_INLINE void dlgmd_blocks(const float* const (&taps)[3][49], const int (&counts)[3], ptrdiff_t x,
-                                    float* s_row, float* i_row) {
-  Vec16 e[kBlocks] = {};
-  add_taps<kBlocks>(e, taps[0], counts[0], x);
-  Vec16 i[kBlocks] = {};
-  add_taps<kBlocks>(i, taps[1], counts[1], x);
-  add_taps<kBlocks>(i, taps[2], counts[2], x);
-  const Vec16 zero = {};
-  LGMD_MODEL_UNROLL
-  for (int j = 0; j < kBlocks; ++j) {
-    const Vec16 d = e[j] - i[j];
-    const Vec16 s_value = zero < d ? d : zero;  // std::max(0.0f, d)
-    std::memcpy(s_row + x + 16 * j, &s_value, sizeof s_value);
-    std::memcpy(i_row + x + 16 * j, &i[j], sizeof i[j]);
+template <int kKind>
+LGMD_MODEL_INLINE void vertical_row(unsigned rows_with_taps, const float* const (&rows)[7], const float (&v)[4],
+                                    float* a, float* b, ptrdiff_t count) {
+  switch (rows_with_taps) {
+#define LGMD_MODEL_ROWS(m) \
+  case m: vertical_row<m, kKind>(rows, v, a, b, count); break;
+    LGMD_MODEL_ROWS(0)
+    LGMD_MODEL_ROWS(1)
+    LGMD_MODEL_ROWS(2)
+    LGMD_MODEL_ROWS(3)
+    LGMD_MODEL_ROWS(4)
+    LGMD_MODEL_ROWS(5)
+    LGMD_MODEL_ROWS(6)
+    LGMD_MODEL_ROWS(7)
+    LGMD_MODEL_ROWS(8)
+    LGMD_MODEL_ROWS(9)
+    LGMD_MODEL_ROWS(10)
+    LGMD_MODEL_ROWS(11)
+    LGMD_MODEL_ROWS(12)
+    LGMD_MODEL_ROWS(13)
+    LGMD_MODEL_ROWS(14)
+    LGMD_MODEL_ROWS(15)
+#undef LGMD_MODEL_ROWS
+    default: break;
   }
 }
+
+// The D-LGMD's row loops as functions of their own (one version per instruction set, as the entry points): inlined
+// into dlgmd_body, GCC's register allocation over the whole pass kept their row pointers on the stack and reloaded
+// them every vector.
+LGMD_MODEL_VERSIONS(void, dlgmd_horizontal,
+                    (unsigned mask, unsigned stores, const float* in, float* const (&out)[4], ptrdiff_t count,
+                     const float (&h)[4]),
+                    {
+                      if (stores == (mask & (0U - mask))) {
+                        horizontal_row(mask, in, out, count, h);
+                      } else {
+                        suffix_rows(stores, in, out, count, h);
+                      }
+                    })
+LGMD_MODEL_VERSIONS(void, dlgmd_vertical,
+                    (int kind, unsigned rows_with_taps, const float* const (&rows)[7], const float (&v)[4], float* a,
+                     float* b, ptrdiff_t count),
+                    {
+                      if (kind == 0) {
+                        vertical_row<0>(rows_with_taps, rows, v, a, b, count);
+                      } else if (kind == 1) {
+                        vertical_row<1>(rows_with_taps, rows, v, a, b, count);
+                      } else {
+                        vertical_row<2>(rows_with_taps, rows, v, a, b, count);
+                      }
+                    })
+
+struct VerticalRows {
+  const float* rows[7];
+  float v[4];
+};
 
 LGMD_MODEL_INLINE void dlgmd_body(const PaddedLayout& layout, const DlgmdPass& in, double& k, double& left,
                                   double& right) {
@@ -318,99 +507,145 @@ LGMD_MODEL_INLINE void dlgmd_body(const PaddedLayout& layout, const DlgmdPass& i
   const int h = layout.height;
   constexpr int kR = kDlgmdRadius;
   const ptrdiff_t count = layout.row_cells();
-  const ptrdiff_t ring_len = count + 2 * kR + 16;
   // D1: |P_f| in 0-1 units, as the reference computes it.
   for (int y = 0; y < h; ++y) {
     const float* __restrict p = in.p + static_cast<ptrdiff_t>(y) * w;
     float* __restrict a = in.abs[0] + layout.row(y);
     for (int x = 0; x < w; ++x) a[x] = std::fabs(p[x]) * (1.0f / 255.0f);
   }
-  // The products of each kernel's classes with its plane, for the 7 rows around the output row: ring row r % 7 of
-  // class c of kernel q holds class_weight[q][c] * plane_q over row r's cells -3 to count + 3 (a run of the padded
-  // plane, so the cells past the row are the next row's, as the planes' own runs are).
-  const auto ring = [&](int q, int c, int r) {
-    return in.rings +
-           ((static_cast<ptrdiff_t>(q) * kDlgmdClasses + c) * kDlgmdRingRows + (r + kDlgmdRingRows) % kDlgmdRingRows) *
-               ring_len +
-           kR;
-  };
-  bool used[3][kDlgmdClasses] = {};
+  // Each kernel's distinct row masks, one slot of horizontal sums each. A kernel's masks that are suffixes {lo..3}
+  // (the excitation's one, the far ring's) are made in one pass; the others (the near ring's segments) one by one.
+  int slot_of[3][4];
+  int slots = 0;
+  unsigned suffix_stores[3] = {};
+  int suffix_slot[3][4] = {};
+  unsigned other_mask[kDlgmdSlots] = {};
+  int other_slot[kDlgmdSlots] = {};
+  int other_kernel[kDlgmdSlots] = {};
+  int others = 0;
   for (int q = 0; q < 3; ++q) {
-    for (int t = 0; t < in.tap_count[q]; ++t) used[q][in.taps[q][t].cls] = true;
-  }
-  const auto fill_row = [&](int r) {
-    for (int q = 0; q < 3; ++q) {
-      const float* __restrict plane = in.abs[q] + layout.row(r);
-      for (int c = 0; c < kDlgmdClasses; ++c) {
-        if (!used[q][c]) continue;
-        const float wc = in.class_weight[q][c];
-        float* __restrict out = ring(q, c, r);
-        for (ptrdiff_t x = -kR; x < count + kR; ++x) out[x] = wc * plane[x];
+    unsigned seen[4] = {};
+    int seen_slot[4] = {};
+    int distinct = 0;
+    for (int d = 0; d <= kR; ++d) {
+      const unsigned m = in.kernels[q].mask[d];
+      slot_of[q][d] = -1;
+      if (m == 0) continue;
+      for (int s = 0; s < distinct; ++s) {
+        if (seen[s] == m) slot_of[q][d] = seen_slot[s];
+      }
+      if (slot_of[q][d] < 0) {
+        seen[distinct] = m;
+        seen_slot[distinct++] = slot_of[q][d] = slots++;
       }
     }
-  };
-  for (int r = -kR; r < kR; ++r) fill_row(r);
-  // D2-D4 row by row, to whole vectors past each row's end: E from +0 tap by tap, I from +0 over the near taps
-  // then the far ones, as the reference's convolutions add them (the zero padding's products are +0: adding them
-  // changes nothing), and S = max(0, E - I).
-  const float* tap_at[3][49];
-  for (int y = 0; y < h; ++y) {
-    fill_row(y + kR);
-    for (int q = 0; q < 3; ++q) {
-      for (int t = 0; t < in.tap_count[q]; ++t) {
-        const DlgmdTap& tap = in.taps[q][t];
-        tap_at[q][t] = ring(q, tap.cls, y + tap.dy) + tap.dx;
+    bool suffixes = true;
+    for (int s = 0; s < distinct; ++s) suffixes = suffixes && (seen[s] | (seen[s] - 1U)) == 0xFU;
+    for (int s = 0; s < distinct; ++s) {
+      if (suffixes) {
+        const int lo = std::countr_zero(seen[s]);
+        suffix_stores[q] |= 1U << lo;
+        suffix_slot[q][lo] = seen_slot[s];
+      } else {
+        other_mask[others] = seen[s];
+        other_slot[others] = seen_slot[s];
+        other_kernel[others++] = q;
       }
     }
-    float* s_row = in.s_plane + layout.row(y);
-    float* i_row = in.i_plane + layout.row(y);
-    // Four blocks of 16 cells at a time (the row's last 1 to 4 in one go): 8 independent sums in flight.
-    const float* const(&taps)[3][49] = tap_at;
-    ptrdiff_t x = 0;
-    for (; count - x > 64; x += 64) dlgmd_blocks<4>(taps, in.tap_count, x, s_row, i_row);
-    switch ((count - x) / 16) {
-      case 1: dlgmd_blocks<1>(taps, in.tap_count, x, s_row, i_row); break;
-      case 2: dlgmd_blocks<2>(taps, in.tap_count, x, s_row, i_row); break;
-      case 3: dlgmd_blocks<3>(taps, in.tap_count, x, s_row, i_row); break;
-      default: dlgmd_blocks<4>(taps, in.tap_count, x, s_row, i_row); break;
-    }
-    // The cells between this row and the next are Ce's zero padding (S there is not 0: E spreads into them).
-    std::fill(s_row + w, s_row + w + kR, 0.0f);
   }
-  // The last row's run past its end wrote the margin rows below: zero again.
-  std::fill(in.s_plane + layout.row(h - 1) + w, in.s_plane + layout.row(h - 1) + count, 0.0f);
-  // D5: Ce (the paper's row sums), G = S * Ce and G~, with the maps; K and its halves as latency_sums adds them.
+  unsigned with_taps[3] = {};
+  for (int q = 0; q < 3; ++q) {
+    for (int d = 0; d <= kR; ++d) with_taps[q] |= slot_of[q][d] >= 0 ? 1U << d : 0U;
+  }
+  // The frame in bands of rows (all of it at 99 x 72; dlgmd_band_rows): a slot's buffer holds H of the band's
+  // input rows y0 - 3 to y1 + 2 as one run of the padded plane's layout (rows `stride` apart, the cells between
+  // and past the rows computed from their own neighbourhoods as the planes' runs are), made in one pass per slot
+  // group; then each kernel's vertical sums over the band's rows in one pass. S of a band's last row is final
+  // only once the next band has run (its run past the end reads rows not yet made), so D5 trails by a row.
+  const ptrdiff_t stride = layout.stride;
+  const int band = dlgmd_band_rows(layout);
+  const ptrdiff_t slot_floats = dlgmd_slot_floats(layout);
   const int half = w / 2;
   const bool odd = (w % 2) != 0;
   const float threshold = in.threshold;
-  const ptrdiff_t stride = layout.stride;
   Lanes l;
   Lanes r;
   double mid = 0.0;
-  for (int y = 0; y < h; ++y) {
-    const float* __restrict sp = in.s_plane + layout.row(y);
-    const float* __restrict ip = in.i_plane + layout.row(y);
-    float* __restrict s = in.s + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict inh = in.inh + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict ce = in.ce + static_cast<ptrdiff_t>(y) * w;
-    float* __restrict g = in.g + static_cast<ptrdiff_t>(y) * w;
-    LGMD_MODEL_IVDEP
-    for (int x = 0; x < w; ++x) {
-      const float above = (sp[x - stride - 1] + sp[x - stride]) + sp[x - stride + 1];
-      const float at = (sp[x - 1] + sp[x]) + sp[x + 1];
-      const float below = (sp[x + stride - 1] + sp[x + stride]) + sp[x + stride + 1];
-      const float value = grouping_coefficient_of(above, at, below);
-      const float v = sp[x] * value;
-      s[x] = sp[x];
-      inh[x] = ip[x];
-      ce[x] = value;
-      g[x] = v >= threshold && v > 0.0f ? std::min(v, 1.0f) : 0.0f;
+  int done = 0;  // rows of D5 made
+  for (int y0 = 0; y0 < h; y0 += band) {
+    const int y1 = std::min(y0 + band, h);
+    const ptrdiff_t in_run = static_cast<ptrdiff_t>(y1 - y0 + 2 * kR - 1) * stride + count;
+    const ptrdiff_t out_run = static_cast<ptrdiff_t>(y1 - y0 - 1) * stride + count;
+    const ptrdiff_t first = layout.row(y0 - kR);
+    for (int q = 0; q < 3; ++q) {
+      if (suffix_stores[q] == 0) continue;
+      float* out[4] = {};
+      for (int lo = 0; lo <= kR; ++lo) {
+        if (((suffix_stores[q] >> lo) & 1U) != 0) out[lo] = in.rings + suffix_slot[q][lo] * slot_floats;
+      }
+      dlgmd_horizontal_for_cpu(0xFU, suffix_stores[q], in.abs[q] + first, out, in_run, in.kernels[q].h);
     }
-    l.add(g, 0, half);
-    r.add(g, odd ? half + 1 : half, w);
-    if (odd) {
-      mid += static_cast<double>(std::fabs(g[half]));
+    for (int o = 0; o < others; ++o) {
+      float* out[4] = {};
+      out[std::countr_zero(other_mask[o])] = in.rings + other_slot[o] * slot_floats;
+      dlgmd_horizontal_for_cpu(other_mask[o], other_mask[o] & (0U - other_mask[o]), in.abs[other_kernel[o]] + first,
+                               out, in_run, in.kernels[other_kernel[o]].h);
     }
+    // D2-D4 of the band's rows: E, the near and far sums, I = near + far and S = max(0, E - I), each kernel's sum
+    // as the reference adds it. Output row y0 + k reads buffer rows k + 3 -+ d.
+    VerticalRows vr[3];
+    for (int q = 0; q < 3; ++q) {
+      for (int d = 0; d <= kR; ++d) {
+        const float* buffer = in.rings + std::max(slot_of[q][d], 0) * slot_floats;  // unread without taps
+        vr[q].v[d] = in.kernels[q].v[d];
+        if (d == 0) {
+          vr[q].rows[0] = buffer + kR * stride;
+        } else {
+          vr[q].rows[2 * d - 1] = buffer + (kR - d) * stride;
+          vr[q].rows[2 * d] = buffer + (kR + d) * stride;
+        }
+      }
+    }
+    float* s_run = in.s_plane + layout.row(y0);
+    float* i_run = in.i_plane + layout.row(y0);
+    dlgmd_vertical_for_cpu(0, with_taps[0], vr[0].rows, vr[0].v, s_run, i_run, out_run);
+    dlgmd_vertical_for_cpu(1, with_taps[1], vr[1].rows, vr[1].v, s_run, i_run, out_run);
+    dlgmd_vertical_for_cpu(2, with_taps[2], vr[2].rows, vr[2].v, s_run, i_run, out_run);
+    // The cells between rows are Ce's zero padding (S there is not 0: E spreads into them).
+    for (int y = y0; y < y1; ++y) std::fill(in.s_plane + layout.row(y) + w, in.s_plane + layout.row(y) + w + kR, 0.0f);
+    if (y1 == h) {
+      // The last row's run past its end wrote the margin rows below: zero again.
+      std::fill(in.s_plane + layout.row(h - 1) + w, in.s_plane + layout.row(h - 1) + count, 0.0f);
+    }
+    const int ready = y1 == h ? h : y1 - 1;
+    // D5 of the rows whose S neighbours are final: Ce (the paper's row sums), G = S * Ce and G~, with the maps; K
+    // and its halves as threshold_latency_sums adds them.
+    for (int y = done; y < ready; ++y) {
+      const float* __restrict sp = in.s_plane + layout.row(y);
+      const float* __restrict ip = in.i_plane + layout.row(y);
+      float* __restrict s = in.s + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict inh = in.inh + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict ce = in.ce + static_cast<ptrdiff_t>(y) * w;
+      float* __restrict g = in.g + static_cast<ptrdiff_t>(y) * w;
+      LGMD_MODEL_IVDEP
+      for (int x = 0; x < w; ++x) {
+        const float above = (sp[x - stride - 1] + sp[x - stride]) + sp[x - stride + 1];
+        const float at = (sp[x - 1] + sp[x]) + sp[x + 1];
+        const float below = (sp[x + stride - 1] + sp[x + stride]) + sp[x + stride + 1];
+        const float value = grouping_coefficient_of(above, at, below);
+        const float v = sp[x] * value;
+        s[x] = sp[x];
+        inh[x] = ip[x];
+        ce[x] = value;
+        g[x] = v >= threshold && v > 0.0f ? std::min(v, 1.0f) : 0.0f;
+      }
+      l.add(g, 0, half);
+      r.add(g, odd ? half + 1 : half, w);
+      if (odd) {
+        mid += static_cast<double>(std::fabs(g[half]));
+      }
+    }
+    done = ready;
   }
   const double lt = l.total();
   const double rt = r.total();
@@ -517,35 +752,72 @@ LGMD_MODEL_INLINE void horn_residual_body(const float* __restrict radial, const 
 
 }  // namespace
 
-// One version per instruction set (GCC function multiversioning, resolved when the program loads), as the paper's
-// pass 1 (fast_pass.cpp); each inlines the same body, vectorised for its own instruction set. The versions are
-// internal and called through a plain function: a caller in another file would bind to the default version.
+// onoff_pass1's AVX-512 version runs the hand-written row kernel (model_avx512.hpp), which gives the same bits.
 #if defined(LGMD_X86_DISPATCH)
-#define LGMD_MODEL_VERSIONS(ret, name, params, ...)                                   \
-  namespace {                                                                         \
-  __attribute__((target("arch=x86-64-v4"))) ret name##_for_cpu params __VA_ARGS__     \
-      __attribute__((target("arch=x86-64-v3"))) ret name##_for_cpu params __VA_ARGS__ \
-      __attribute__((target("default"))) ret name##_for_cpu params __VA_ARGS__        \
-  }
+namespace {
+__attribute__((target("arch=x86-64-v4"))) OnOffSums onoff_pass1_for_cpu(const FastLayout& layout, const OnOffPass& in) {
+  return onoff_pass1_body<true>(layout, in);
+}
+__attribute__((target("arch=x86-64-v3"))) OnOffSums onoff_pass1_for_cpu(const FastLayout& layout, const OnOffPass& in) {
+  return onoff_pass1_body<false>(layout, in);
+}
+__attribute__((target("default"))) OnOffSums onoff_pass1_for_cpu(const FastLayout& layout, const OnOffPass& in) {
+  return onoff_pass1_body<false>(layout, in);
+}
+}  // namespace
 #else
-#define LGMD_MODEL_VERSIONS(ret, name, params, ...) \
-  namespace {                                       \
-  inline ret name##_for_cpu params __VA_ARGS__      \
-  }
+namespace {
+#if defined(LGMD_AVX512_KERNELS)
+constexpr bool kModelAvx512 = true;
+#else
+constexpr bool kModelAvx512 = false;
 #endif
-
-LGMD_MODEL_VERSIONS(OnOffSums, onoff_pass1, (const FastLayout& layout, const OnOffPass& in),
-                    { return onoff_pass1_body(layout, in); })
+inline OnOffSums onoff_pass1_for_cpu(const FastLayout& layout, const OnOffPass& in) {
+  return onoff_pass1_body<kModelAvx512>(layout, in);
+}
+}  // namespace
+#endif
 LGMD_MODEL_VERSIONS(void, threshold_products,
                     (const FastLayout& layout, const float* product, float inv_omega, float t_de, float* g),
                     { threshold_body(layout, product, inv_omega, t_de, g); })
-LGMD_MODEL_VERSIONS(void, latency_sums,
-                    (float* g, float* g_prev, Size size, float alpha, double& k, double& left, double& right),
-                    { latency_sums_body(g, g_prev, size, alpha, k, left, right); })
+LGMD_MODEL_VERSIONS(void, threshold_latency_sums,
+                    (const FastLayout& layout, const float* product, float inv_omega, float t_de, float* g,
+                     float* g_prev, float alpha, double& k, double& left, double& right),
+                    { threshold_latency_body(layout, product, inv_omega, t_de, g, g_prev, alpha, k, left, right); })
 
+// photoreceptor's AVX-512 version runs its rows through model_avx512.hpp's kernel where pixels are packed.
+#if defined(LGMD_X86_DISPATCH)
+namespace {
+__attribute__((target("arch=x86-64-v4"))) std::uint64_t photoreceptor_for_cpu(const FrameView& frame, float* luma,
+                                                                              const float* luma_prev, float* p,
+                                                                              bool first) {
+  if (frame.pixel_stride != 1) {
+    return photoreceptor_body(frame, luma, luma_prev, p, first);
+  }
+  const int w = frame.size.width;
+  std::uint64_t abs_sum = 0;
+  for (int y = 0; y < frame.size.height; ++y) {
+    const ptrdiff_t at = static_cast<ptrdiff_t>(y) * w;
+    abs_sum += avx512::photoreceptor_row(frame.data + static_cast<ptrdiff_t>(y) * frame.row_pitch, luma + at,
+                                         luma_prev + at, p + at, w, first);
+  }
+  return abs_sum;
+}
+__attribute__((target("arch=x86-64-v3"))) std::uint64_t photoreceptor_for_cpu(const FrameView& frame, float* luma,
+                                                                              const float* luma_prev, float* p,
+                                                                              bool first) {
+  return photoreceptor_body(frame, luma, luma_prev, p, first);
+}
+__attribute__((target("default"))) std::uint64_t photoreceptor_for_cpu(const FrameView& frame, float* luma,
+                                                                       const float* luma_prev, float* p, bool first) {
+  return photoreceptor_body(frame, luma, luma_prev, p, first);
+}
+}  // namespace
+#else
 LGMD_MODEL_VERSIONS(std::uint64_t, photoreceptor,
                     (const FrameView& frame, float* luma, const float* luma_prev, float* p, bool first),
                     { return photoreceptor_body(frame, luma, luma_prev, p, first); })
+#endif
 
 std::uint64_t photoreceptor(const FrameView& frame, float* luma, const float* luma_prev, float* p, bool first) {
   return photoreceptor_for_cpu(frame, luma, luma_prev, p, first);
@@ -559,17 +831,18 @@ void dlgmd_pass(const PaddedLayout& layout, const DlgmdPass& in, double& k, doub
   dlgmd_pass_for_cpu(layout, in, k, left, right);
 }
 
-std::size_t dlgmd_ring_floats(const PaddedLayout& layout) {
-  const std::size_t ring_len = static_cast<std::size_t>(layout.row_cells() + 2 * kDlgmdRadius + 16);
-  return 3 * kDlgmdClasses * kDlgmdRingRows * ring_len + 16;
+int dlgmd_band_rows(const PaddedLayout& layout) {
+  // A band's buffers (kDlgmdSlots of them) within 2^18 floats, 1 MB: the L2 cache of the machines measured.
+  const auto rows = static_cast<int>((ptrdiff_t{1} << 18) / (kDlgmdSlots * layout.stride)) - 2 * kDlgmdRadius;
+  return std::max(1, std::min(std::max(rows, 8), layout.height));
 }
 
-int dlgmd_class(int dx, int dy) {
-  constexpr int kDistances[kDlgmdClasses] = {0, 1, 2, 4, 5, 8, 9, 10, 13, 18};
-  const int d = dx * dx + dy * dy;
-  int c = 0;
-  while (c < kDlgmdClasses - 1 && kDistances[c] != d) ++c;
-  return c;
+std::ptrdiff_t dlgmd_slot_floats(const PaddedLayout& layout) {
+  return static_cast<ptrdiff_t>(dlgmd_band_rows(layout) + 2 * kDlgmdRadius) * layout.stride + layout.row_cells();
+}
+
+std::size_t dlgmd_ring_floats(const PaddedLayout& layout) {
+  return static_cast<std::size_t>(kDlgmdSlots) * static_cast<std::size_t>(dlgmd_slot_floats(layout));
 }
 
 LGMD_MODEL_VERSIONS(HornSums, horn_pass, (Size size, const HornPass& in), { return horn_body(size, in); })
@@ -592,8 +865,9 @@ void threshold_products(const FastLayout& layout, const float* product, float in
   threshold_products_for_cpu(layout, product, inv_omega, t_de, g);
 }
 
-void latency_sums(float* g, float* g_prev, Size size, float alpha, double& k, double& left, double& right) {
-  latency_sums_for_cpu(g, g_prev, size, alpha, k, left, right);
+void threshold_latency_sums(const FastLayout& layout, const float* product, float inv_omega, float t_de, float* g,
+                            float* g_prev, float alpha, double& k, double& left, double& right) {
+  threshold_latency_sums_for_cpu(layout, product, inv_omega, t_de, g, g_prev, alpha, k, left, right);
 }
 
 }  // namespace lgmd::detail

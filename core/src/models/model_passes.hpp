@@ -54,11 +54,13 @@ OnOffSums onoff_pass1(const FastLayout& layout, const OnOffPass& in);
 /// The map g = G~: G = product * inv_omega where G >= t_de, else 0 (packed), as the reference thresholds it.
 void threshold_products(const FastLayout& layout, const float* product, float inv_omega, float t_de, float* g);
 
-/// The adaptive model's latency (docs/models/adaptive.md A2) on the packed map g: g = alpha * g + (1 - alpha) *
-/// g_prev, then g_prev = g; and K = sum |g| with its halves (the middle column of an odd width half to each), added
-/// in a fixed order that vectorises: 16 partial sums per half, cell x0 + 16 i + j of every row into sum j, then
-/// those in a fixed tree. The reference's in-order sums differ by rounding only (docs/models/adaptive.md).
-void latency_sums(float* g, float* g_prev, Size size, float alpha, double& k, double& left, double& right);
+/// The adaptive model's G~ and latency (docs/models/adaptive.md A2) in one pass: g = product * inv_omega where
+/// that is >= t_de, else 0 (packed, as threshold_products makes it), then g = alpha * g + (1 - alpha) * g_prev and
+/// g_prev = g; and K = sum |g| with its halves (the middle column of an odd width half to each), added in a fixed
+/// order that vectorises: 16 partial sums per half, cell x0 + 16 i + j of every row into sum j, then those in a
+/// fixed tree. The reference's in-order sums differ by rounding only (docs/models/adaptive.md).
+void threshold_latency_sums(const FastLayout& layout, const float* product, float inv_omega, float t_de, float* g,
+                            float* g_prev, float alpha, double& k, double& left, double& right);
 
 }  // namespace lgmd::detail
 
@@ -84,38 +86,35 @@ struct PaddedLayout {
   [[nodiscard]] std::ptrdiff_t row_cells() const { return (width + 15) / 16 * 16; }
 };
 
-// A D-LGMD tap's class (DlgmdTap, model_detector.hpp) is the index of its distance dx^2 + dy^2 among the 7 x 7's
-// ten (0, 1, 2, 4, 5, 8, 9, 10, 13, 18). The weights are functions of the distance only, so every tap of a class
-// has the same weight, bit for bit, and their products with a cell are one product.
 inline constexpr int kDlgmdRadius = 3;
-inline constexpr int kDlgmdClasses = 10;
-inline constexpr int kDlgmdRingRows = 2 * kDlgmdRadius + 1;
-
-/// The distance class of offset (dx, dy) in the 7 x 7.
-int dlgmd_class(int dx, int dy);
+/// Buffers of horizontal sums, one per distinct row mask of a kernel (SeparableKernel): the excitation's rows are
+/// all one mask, the near and far rings' at most four each.
+inline constexpr int kDlgmdSlots = 9;
 
 /// Inputs of the D-LGMD's fast pass (docs/models/dlgmd.md D1-D5) for one frame.
 struct DlgmdPass {
-  const float* p;           ///< P_f, packed
-  float* abs[3];            ///< |P_f| / 255 (written), |P_{f-1}| / 255, |P_{f-2}| / 255: padded planes
-  const DlgmdTap* taps[3];  ///< the excitation, near and far taps, in the reference's order
-  int tap_count[3];
-  const float* class_weight[3];  ///< each kernel's weight per class (kDlgmdClasses each; 0 if unused)
-  float* rings;                  ///< dlgmd_ring_floats(layout) floats: products of classes and rows
-  float* i_plane;                ///< I_f, padded (scratch)
-  float* s_plane;                ///< S_f, padded (Ce reads it)
-  float* inh;                    ///< receives the maps i, s, ce and g (packed)
+  const float* p;                  ///< P_f, packed
+  float* abs[3];                   ///< |P_f| / 255 (written), |P_{f-1}| / 255, |P_{f-2}| / 255: padded planes
+  const SeparableKernel* kernels;  ///< the excitation (on abs[0]), near (abs[1]) and far (abs[2]) kernels
+  float* rings;                    ///< dlgmd_ring_floats(layout) floats: the kernels' horizontal sums per band
+  float* i_plane;                  ///< I_f, padded (scratch)
+  float* s_plane;                  ///< S_f, padded (Ce reads it)
+  float* inh;                      ///< receives the maps i, s, ce and g (packed)
   float* s;
   float* ce;
   float* g;
   float threshold;  ///< T_G,f
 };
 
-/// Floats of DlgmdPass::rings for frames of `layout`.
+/// Rows per band of the fast pass, and the floats of one slot's buffer of horizontal sums (a band's rows and the
+/// 3 above and below, as a run of `layout`).
+int dlgmd_band_rows(const PaddedLayout& layout);
+std::ptrdiff_t dlgmd_slot_floats(const PaddedLayout& layout);
+/// Floats of DlgmdPass::rings for frames of `layout`: kDlgmdSlots slot buffers.
 std::size_t dlgmd_ring_floats(const PaddedLayout& layout);
 
 /// D1-D5: |P_f|, E, I, S, Ce and G~ as DlgmdDetector's reference loops compute them, and K = sum G~ with its halves
-/// added as latency_sums adds them (the caller checks that this order gives the reference's bits).
+/// added as threshold_latency_sums adds them (the caller checks that this order gives the reference's bits).
 void dlgmd_pass(const PaddedLayout& layout, const DlgmdPass& in, double& k, double& left, double& right);
 
 }  // namespace lgmd::detail
@@ -140,7 +139,7 @@ struct HornSums {
 };
 
 /// H2-H3 as HornDetector's reference loops compute each cell; the sums added in a fixed order that vectorises
-/// (16 partial sums per half, as latency_sums adds), not the reference's.
+/// (16 partial sums per half, as threshold_latency_sums adds), not the reference's.
 HornSums horn_pass(Size size, const HornPass& in);
 
 /// H4's residual map: g = float(c * G + E_t), as the reference computes it.
