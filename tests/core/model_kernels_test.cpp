@@ -10,6 +10,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lgmd/core/models/dlgmd_detector.hpp"
@@ -138,6 +139,48 @@ TEST(ModelKernels, PhotoreceptorRowGivesTheScalarLoopsBits) {
       }
       EXPECT_EQ(sum, want) << width;
     }
+  }
+}
+
+TEST(ModelKernels, HornRowGivesTheScalarLoopsBits) {
+  if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512vl") ||
+      !__builtin_cpu_supports("avx512dq")) {
+    GTEST_SKIP() << "this CPU has no AVX-512";
+  }
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> gradient(-128.0f, 128.0f);
+  std::uniform_real_distribution<double> start(-1e4, 1e4);
+  // Runs that start anywhere and end anywhere, full blocks of 16 and tails of every length.
+  for (const auto& [x0, x1] :
+       std::vector<std::pair<int, int>>{{0, 49}, {50, 99}, {0, 16}, {3, 11}, {7, 40}, {0, 320}}) {
+    const auto n = static_cast<std::size_t>(x1) + 16;
+    std::vector<float> ex(n), ey(n), et(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      ex[i] = gradient(rng);
+      ey[i] = gradient(rng);
+      et[i] = gradient(rng);
+    }
+    const double cx = 49.0;
+    const double dy = -13.5;
+    double ge[16], gg[16], want_ge[16], want_gg[16];
+    for (int j = 0; j < 16; ++j) {
+      want_ge[j] = ge[j] = start(rng);
+      want_gg[j] = gg[j] = start(rng);
+    }
+    std::vector<float> radial(n, -7.0f), want_radial(n, -7.0f);
+    detail::avx512::horn_row(ex.data(), ey.data(), et.data(), radial.data(), x0, x1, cx, dy, ge, gg);
+    // horn_run's order (model_passes.cpp): lane j takes cells x0 + j, x0 + j + 16, ..., the tail lanes 0, 1, ...
+    for (int x = x0; x < x1; ++x) {
+      const int j = (x - x0) % 16;
+      const auto k = static_cast<std::size_t>(x);
+      const double g = (x - cx) * static_cast<double>(ex[k]) + dy * static_cast<double>(ey[k]);
+      want_radial[k] = static_cast<float>(g);
+      want_ge[j] += g * static_cast<double>(et[k]);
+      want_gg[j] += g * g;
+    }
+    ASSERT_EQ(std::memcmp(radial.data(), want_radial.data(), n * sizeof(float)), 0) << x0 << "-" << x1;
+    ASSERT_EQ(std::memcmp(ge, want_ge, sizeof ge), 0) << x0 << "-" << x1;
+    ASSERT_EQ(std::memcmp(gg, want_gg, sizeof gg), 0) << x0 << "-" << x1;
   }
 }
 #endif

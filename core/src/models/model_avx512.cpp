@@ -145,6 +145,53 @@ LGMD_AVX512 std::uint32_t photoreceptor_row(const std::uint8_t* in, float* luma,
   return static_cast<std::uint32_t>(_mm512_reduce_add_epi32(sum));
 }
 
+namespace {
+
+// Eight of horn_row's lanes: cells x .. x + 7 (those of `m`) into radial and the lanes' sums.
+LGMD_AVX512_INLINE void horn_lanes8(const float* ex, const float* ey, const float* et, float* radial, int x, __mmask8 m,
+                                    __m512d cx, __m512d dy, __m512d& ge, __m512d& gg) {
+  const __m256i idx = _mm256_add_epi32(_mm256_set1_epi32(x), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+  const __m512d xs = _mm512_sub_pd(_mm512_cvtepi32_pd(idx), cx);  // x + j - cx: exact, as the int to double is
+  const __m512d exd = _mm512_cvtps_pd(_mm256_maskz_loadu_ps(m, ex + x));
+  const __m512d eyd = _mm512_cvtps_pd(_mm256_maskz_loadu_ps(m, ey + x));
+  const __m512d etd = _mm512_cvtps_pd(_mm256_maskz_loadu_ps(m, et + x));
+  const __m512d g = _mm512_add_pd(_mm512_mul_pd(xs, exd), _mm512_mul_pd(dy, eyd));
+  _mm256_mask_storeu_ps(radial + x, m, _mm512_cvtpd_ps(g));
+  ge = _mm512_mask_add_pd(ge, m, ge, _mm512_mul_pd(g, etd));
+  gg = _mm512_mask_add_pd(gg, m, gg, _mm512_mul_pd(g, g));
+}
+
+}  // namespace
+
+LGMD_AVX512 void horn_row(const float* ex, const float* ey, const float* et, float* radial, int x0, int x1, double cx,
+                          double dy, double* ge, double* gg) {
+  // GCC kept the 32 lane sums of the portable loop on the stack and ran it in scalar double; here they are four
+  // registers. Lane j takes cells x0 + j, x0 + j + 16, ... and the row's last cells lanes 0, 1, ..., as there.
+  __m512d ge0 = _mm512_loadu_pd(ge);
+  __m512d ge1 = _mm512_loadu_pd(ge + 8);
+  __m512d gg0 = _mm512_loadu_pd(gg);
+  __m512d gg1 = _mm512_loadu_pd(gg + 8);
+  const __m512d vcx = _mm512_set1_pd(cx);
+  const __m512d vdy = _mm512_set1_pd(dy);
+  int x = x0;
+  for (; x + 16 <= x1; x += 16) {
+    horn_lanes8(ex, ey, et, radial, x, 0xFF, vcx, vdy, ge0, gg0);
+    horn_lanes8(ex, ey, et, radial, x + 8, 0xFF, vcx, vdy, ge1, gg1);
+  }
+  const int left = x1 - x;
+  if (left > 0) {
+    horn_lanes8(ex, ey, et, radial, x, static_cast<__mmask8>(left >= 8 ? 0xFFU : (1U << left) - 1U), vcx, vdy, ge0,
+                gg0);
+    if (left > 8) {
+      horn_lanes8(ex, ey, et, radial, x + 8, static_cast<__mmask8>((1U << (left - 8)) - 1U), vcx, vdy, ge1, gg1);
+    }
+  }
+  _mm512_storeu_pd(ge, ge0);
+  _mm512_storeu_pd(ge + 8, ge1);
+  _mm512_storeu_pd(gg, gg0);
+  _mm512_storeu_pd(gg + 8, gg1);
+}
+
 }  // namespace lgmd::detail::avx512
 
 #endif

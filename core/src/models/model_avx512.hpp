@@ -25,5 +25,10 @@ void onoff_rows(const float* on, const float* on_prev, const float* off, const f
 std::uint32_t photoreceptor_row(const std::uint8_t* in, float* luma, const float* luma_prev, float* p,
                                 std::ptrdiff_t width, bool first);
 
+/// Horn's H3 over cells [x0, x1) of one row (horn_run in model_passes.cpp): G = (x - cx) E_x + dy E_y in double
+/// into radial (as float), and G E_t, G^2 added to the 16 lanes of ge and gg in the portable loop's lane order.
+void horn_row(const float* ex, const float* ey, const float* et, float* radial, int x0, int x1, double cx, double dy,
+              double* ge, double* gg);
+
 }  // namespace lgmd::detail::avx512
 #endif

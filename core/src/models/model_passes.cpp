@@ -691,6 +691,7 @@ LGMD_MODEL_INLINE void horn_run(const float* __restrict ex, const float* __restr
   }
 }
 
+template <bool kAvx512>
 LGMD_MODEL_INLINE HornSums horn_body(Size size, const HornPass& in) {
   const int w = size.width;
   const int h = size.height;
@@ -727,8 +728,16 @@ LGMD_MODEL_INLINE HornSums horn_body(Size size, const HornPass& in) {
     const double dy = y - cy;
     const float* et = in.et + static_cast<ptrdiff_t>(y) * w;
     float* radial = in.radial + static_cast<ptrdiff_t>(y) * w;
-    horn_run(ex, ey, et, radial, 0, half, cx, dy, left);
-    horn_run(ex, ey, et, radial, odd ? half + 1 : half, w, cx, dy, right);
+#if defined(LGMD_AVX512_KERNELS)
+    if constexpr (kAvx512) {
+      avx512::horn_row(ex, ey, et, radial, 0, half, cx, dy, left.ge, left.gg);
+      avx512::horn_row(ex, ey, et, radial, odd ? half + 1 : half, w, cx, dy, right.ge, right.gg);
+    } else
+#endif
+    {
+      horn_run(ex, ey, et, radial, 0, half, cx, dy, left);
+      horn_run(ex, ey, et, radial, odd ? half + 1 : half, w, cx, dy, right);
+    }
     if (odd) {
       const double g = (half - cx) * static_cast<double>(ex[half]) + dy * static_cast<double>(ey[half]);
       radial[half] = static_cast<float>(g);
@@ -845,7 +854,26 @@ std::size_t dlgmd_ring_floats(const PaddedLayout& layout) {
   return static_cast<std::size_t>(kDlgmdSlots) * static_cast<std::size_t>(dlgmd_slot_floats(layout));
 }
 
-LGMD_MODEL_VERSIONS(HornSums, horn_pass, (Size size, const HornPass& in), { return horn_body(size, in); })
+// horn_pass's AVX-512 version runs each row's H3 through model_avx512.hpp's kernel, which gives the same bits.
+#if defined(LGMD_X86_DISPATCH)
+namespace {
+__attribute__((target("arch=x86-64-v4"))) HornSums horn_pass_for_cpu(Size size, const HornPass& in) {
+  return horn_body<true>(size, in);
+}
+__attribute__((target("arch=x86-64-v3"))) HornSums horn_pass_for_cpu(Size size, const HornPass& in) {
+  return horn_body<false>(size, in);
+}
+__attribute__((target("default"))) HornSums horn_pass_for_cpu(Size size, const HornPass& in) {
+  return horn_body<false>(size, in);
+}
+}  // namespace
+#else
+namespace {
+inline HornSums horn_pass_for_cpu(Size size, const HornPass& in) {
+  return horn_body<kModelAvx512>(size, in);
+}
+}  // namespace
+#endif
 LGMD_MODEL_VERSIONS(void, horn_residual, (const float* radial, const float* et, std::size_t cells, double c, float* g),
                     { horn_residual_body(radial, et, cells, c, g); })
 
