@@ -12,23 +12,11 @@
 
 #include "lgmd/core/detector.hpp"
 #include "lgmd/core/reference_detector.hpp"
+#include "requires_arch.hpp"
 #include "test_frames.hpp"
 
 namespace lgmd {
 namespace {
-
-#if defined(LGMD_TEST_ARCH)
-// This binary's core is built for one instruction set (tests/core/CMakeLists.txt): skip where the CPU lacks it.
-class RequiresArch : public testing::Environment {
- public:
-  void SetUp() override {
-    if (!__builtin_cpu_supports(LGMD_TEST_ARCH)) {
-      GTEST_SKIP() << "this CPU is not " LGMD_TEST_ARCH;
-    }
-  }
-};
-testing::Environment* const kRequiresArch = testing::AddGlobalTestEnvironment(new RequiresArch);
-#endif
 
 using Frames = std::vector<std::vector<std::uint8_t>>;
 

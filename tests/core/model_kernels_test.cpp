@@ -16,22 +16,11 @@
 #include "lgmd/core/models/dlgmd_detector.hpp"
 #include "lgmd/core/models/onoff_detector.hpp"
 #include "models/model_avx512.hpp"
+#include "requires_arch.hpp"
 #include "test_frames.hpp"
 
 namespace lgmd {
 namespace {
-
-#if defined(LGMD_TEST_ARCH)
-class RequiresArch : public testing::Environment {
- public:
-  void SetUp() override {
-    if (!__builtin_cpu_supports(LGMD_TEST_ARCH)) {
-      GTEST_SKIP() << "this CPU is not " LGMD_TEST_ARCH;
-    }
-  }
-};
-testing::Environment* const kRequiresArch = testing::AddGlobalTestEnvironment(new RequiresArch);
-#endif
 
 // (The AVX-512 kernels exist in the dispatching core only, not in the builds for one instruction set.)
 #if defined(LGMD_AVX512_KERNELS) && !defined(LGMD_TEST_ARCH)
