@@ -30,6 +30,17 @@ std::vector<double> full_score(const Objective& objective, const Metrics& metric
   return s;
 }
 
+namespace {
+
+// A refused set's score: full_score's layout with every entry below anything a set that ran can score.
+std::vector<double> refused_score(const Objective& objective) {
+  std::vector<double> s = full_score(objective, Metrics{}, 0.0);
+  std::fill(s.begin(), s.end(), std::numeric_limits<double>::lowest());
+  return s;
+}
+
+}  // namespace
+
 SearchResult search(const SearchSpace& space, const Objective& objective, const Params& start,
                     const SearchOptions& options, const Evaluator& evaluate) {
   SearchResult result;
@@ -46,7 +57,6 @@ SearchResult search(const SearchSpace& space, const Objective& objective, const 
       }
     }
     const std::vector<Metrics> metrics = runnable.empty() ? std::vector<Metrics>{} : evaluate(runnable);
-    const std::size_t score_size = objective.terms.size() + 2;  // the terms, the margin, the penalty
     std::vector<std::size_t> indices;
     std::size_t next_run = 0;
     for (std::size_t k = 0; k < points.size(); ++k) {
@@ -55,7 +65,7 @@ SearchResult search(const SearchSpace& space, const Objective& objective, const 
       c.unit = points[k];
       c.refused = refused[k];
       if (c.refused) {
-        c.score.assign(score_size, std::numeric_limits<double>::lowest());
+        c.score = refused_score(objective);
       } else {
         c.metrics = metrics[next_run++];
         c.score = full_score(objective, c.metrics, outside(points[k]));
