@@ -54,6 +54,15 @@ namespace {
 
 using std::ptrdiff_t;
 
+// Ce of the cell at `s` of a padded plane with rows `stride` apart: its 3 x 3 row sums as grouping_coefficient_of
+// takes them.
+LGMD_MODEL_INLINE float padded_grouping_coefficient(const float* __restrict s, ptrdiff_t stride) {
+  const float above = (s[-stride - 1] + s[-stride]) + s[-stride + 1];
+  const float at = (s[-1] + s[0]) + s[1];
+  const float below = (s[stride - 1] + s[stride]) + s[stride + 1];
+  return grouping_coefficient_of(above, at, below);
+}
+
 // The weights of a 3 x 3 kernel in kernel order (dy outer, dx inner, -1 to 1), as scalars so that they stay in
 // registers.
 struct Weights3 {
@@ -153,10 +162,7 @@ LGMD_MODEL_INLINE OnOffSums onoff_pass1_body(const FastLayout& layout, const OnO
       std::int32_t product_bits = 0;
       LGMD_MODEL_IVDEP
       for (ptrdiff_t x = 0; x < count; ++x) {
-        const float above = (s[x - stride - 1] + s[x - stride]) + s[x - stride + 1];
-        const float at = (s[x - 1] + s[x]) + s[x + 1];
-        const float below = (s[x + stride - 1] + s[x + stride]) + s[x + stride + 1];
-        const float value = grouping_coefficient_of(above, at, below);
+        const float value = padded_grouping_coefficient(s + x, stride);
         const float g = s[x] * value;
         ce[x] = value;
         product[x] = g;
@@ -629,10 +635,7 @@ LGMD_MODEL_INLINE void dlgmd_body(const PaddedLayout& layout, const DlgmdPass& i
       float* __restrict g = in.g + static_cast<ptrdiff_t>(y) * w;
       LGMD_MODEL_IVDEP
       for (int x = 0; x < w; ++x) {
-        const float above = (sp[x - stride - 1] + sp[x - stride]) + sp[x - stride + 1];
-        const float at = (sp[x - 1] + sp[x]) + sp[x + 1];
-        const float below = (sp[x + stride - 1] + sp[x + stride]) + sp[x + stride + 1];
-        const float value = grouping_coefficient_of(above, at, below);
+        const float value = padded_grouping_coefficient(sp + x, stride);
         const float v = sp[x] * value;
         s[x] = sp[x];
         inh[x] = ip[x];
