@@ -149,6 +149,7 @@ BENCHMARK_CAPTURE(BM_ModelStep, onoff, lgmd::Model::onoff)->Args({99, 72})->Args
 BENCHMARK_CAPTURE(BM_ModelStep, adaptive, lgmd::Model::adaptive)->Args({99, 72})->Apply(timed_per_frame);
 BENCHMARK_CAPTURE(BM_ModelStep, dlgmd, lgmd::Model::dlgmd)->Args({99, 72})->Args({640, 480})->Apply(timed_per_frame);
 BENCHMARK_CAPTURE(BM_ModelStep, horn, lgmd::Model::horn)->Args({99, 72})->Args({640, 480})->Apply(timed_per_frame);
+BENCHMARK_CAPTURE(BM_ModelStep, lplc2, lgmd::Model::lplc2)->Args({99, 72})->Args({640, 480})->Apply(timed_per_frame);
 
 }  // namespace
 

@@ -8,6 +8,7 @@ set(lgmd_core_sources
   src/integer_detector.cpp
   src/models/dlgmd_detector.cpp
   src/models/horn_detector.cpp
+  src/models/lplc2_detector.cpp
   src/models/model_avx512.cpp
   src/models/model_base.cpp
   src/models/model_passes.cpp

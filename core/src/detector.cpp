@@ -61,6 +61,7 @@ std::size_t Detector::workspace_floats(Size size, const Params& params) {
     case Model::adaptive: return OnOffDetector::workspace_floats(size);
     case Model::dlgmd: return DlgmdDetector::workspace_floats(size);
     case Model::horn: return HornDetector::workspace_floats(size);
+    case Model::lplc2: return Lplc2Detector::workspace_floats(size);
     case Model::paper: break;
   }
   return WorkspaceParts(size).total + kAlignFloats;  // room to align the start to 64 bytes
@@ -100,6 +101,7 @@ Expected<Detector> Detector::create(Size size, const Params& params, std::span<f
       case Model::adaptive: ok = create_model(OnOffDetector::create(size, params, workspace), detector.onoff_); break;
       case Model::dlgmd: ok = create_model(DlgmdDetector::create(size, params, workspace), detector.dlgmd_); break;
       case Model::horn: ok = create_model(HornDetector::create(size, params, workspace), detector.horn_); break;
+      case Model::lplc2: ok = create_model(Lplc2Detector::create(size, params, workspace), detector.lplc2_); break;
       case Model::paper: break;
     }
     if (!ok) {
@@ -138,6 +140,7 @@ std::uint32_t Detector::frames() const {
     case Model::adaptive: return onoff_.frames();
     case Model::dlgmd: return dlgmd_.frames();
     case Model::horn: return horn_.frames();
+    case Model::lplc2: return lplc2_.frames();
     case Model::paper: break;
   }
   return frame_index_;
@@ -153,6 +156,7 @@ MapView Detector::model_map(int index) const {
   switch (params_.model) {
     case Model::dlgmd: return dlgmd_.map(layer);
     case Model::horn: return horn_.map(layer);
+    case Model::lplc2: return lplc2_.map(layer);
     default: return onoff_.map(layer);
   }
 }
@@ -163,6 +167,7 @@ void Detector::reset() {
     case Model::adaptive: onoff_.reset(); return;
     case Model::dlgmd: dlgmd_.reset(); return;
     case Model::horn: horn_.reset(); return;
+    case Model::lplc2: lplc2_.reset(); return;
     case Model::paper: break;
   }
   // Only the planes carry state between steps (and their padding must be 0); the product plane and pass 1's
@@ -186,9 +191,10 @@ Expected<bool> Detector::set_params(const Params& params) {
     return Error{"model", "cannot change while a detector runs; create a new detector"};
   }
   if (params.model != Model::paper) {
-    Expected<bool> ok = params.model == Model::dlgmd  ? dlgmd_.set_params(params)
-                        : params.model == Model::horn ? horn_.set_params(params)
-                                                      : onoff_.set_params(params);
+    Expected<bool> ok = params.model == Model::dlgmd   ? dlgmd_.set_params(params)
+                        : params.model == Model::horn  ? horn_.set_params(params)
+                        : params.model == Model::lplc2 ? lplc2_.set_params(params)
+                                                       : onoff_.set_params(params);
     if (ok) {
       params_ = params;
     }
@@ -207,6 +213,7 @@ Expected<Record> Detector::step(const FrameView& frame, FrameLifetime lifetime) 
     case Model::adaptive: return onoff_.step(frame);
     case Model::dlgmd: return dlgmd_.step(frame);
     case Model::horn: return horn_.step(frame);
+    case Model::lplc2: return lplc2_.step(frame);
     case Model::paper: break;
   }
   if (frame.data == nullptr) {

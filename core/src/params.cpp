@@ -10,7 +10,7 @@ namespace lgmd {
 namespace {
 
 constexpr const char* kSRuleNames[] = {"literal", "rectified"};
-constexpr const char* kModelNames[] = {"paper", "onoff", "adaptive", "dlgmd", "horn"};
+constexpr const char* kModelNames[] = {"paper", "onoff", "adaptive", "dlgmd", "horn", "lplc2"};
 constexpr const char* kDecisionNames[] = {"consecutive", "window", "leaky"};
 static_assert(std::size(kModelNames) == kModelCount);
 
@@ -23,6 +23,7 @@ constexpr std::uint8_t kOnOff = bit(Model::onoff) | bit(Model::adaptive);
 constexpr std::uint8_t kAdaptive = bit(Model::adaptive);
 constexpr std::uint8_t kDlgmd = bit(Model::dlgmd);
 constexpr std::uint8_t kHorn = bit(Model::horn);
+constexpr std::uint8_t kLplc2 = bit(Model::lplc2);
 // The grouping layer (omega and the T_de threshold) is the paper's in the ON/OFF models too.
 constexpr std::uint8_t kGrouping = kPaper | kOnOff;
 
@@ -44,8 +45,8 @@ constexpr ParamInfo kTable[] = {
     {"C2", "normalisation scale", ParamKind::real, 0.0, 1e9, true, nullptr, 0, kPaper},
     {"s_rule", "S where E and I agree in sign: literal (E - W_I*I) or rectified (no sign change)", ParamKind::choice,
      0.0, 1.0, false, kSRuleNames, 2, kPaper},
-    {"model", "the network: paper (Table 1), onoff, adaptive, dlgmd or horn (docs/models/)", ParamKind::choice, 0.0,
-     kModelCount - 1, false, kModelNames, kModelCount, kAll},
+    {"model", "the network: paper (Table 1), onoff, adaptive, dlgmd, horn or lplc2 (docs/models/)", ParamKind::choice,
+     0.0, kModelCount - 1, false, kModelNames, kModelCount, kAll},
     {"decision", "collision rule: consecutive (paper), window (n_sp of n_window) or leaky", ParamKind::choice, 0.0, 2.0,
      false, kDecisionNames, 3, kAll},
     {"n_window", "window rule: frames looked back over (at most 64)", ParamKind::integer, 1.0, 64.0, false, nullptr, 0,
@@ -83,6 +84,11 @@ constexpr ParamInfo kTable[] = {
     {"dlgmd_k", "kappa = tanh(mean G per cell / dlgmd_k)", ParamKind::real, 0.0, 1e6, true, nullptr, 0, kDlgmd},
     {"horn_tau", "kappa = clamp(horn_tau / TTC, 0, 1), TTC in frames", ParamKind::real, 0.0, 1e6, true, nullptr, 0,
      kHorn},
+    {"lplc_sigma", "Gaussian blur before the motion correlators, pixels", ParamKind::real, 0.3, 4.0, false, nullptr, 0,
+     kLplc2},
+    {"lplc_base", "distance between a motion correlator's two inputs, pixels", ParamKind::integer, 1.0, 8.0, false,
+     nullptr, 0, kLplc2},
+    {"lplc_k", "kappa = tanh(K / lplc_k)", ParamKind::real, 0.0, 1e6, true, nullptr, 0, kLplc2},
 };
 constexpr std::size_t kCount = std::size(kTable);
 constexpr std::size_t kTable1Count = 10;  // W_I ... s_rule: the parameters of the first link protocol
@@ -99,11 +105,13 @@ auto* real_slot(P& p, std::size_t id) {
                                &p.sfa_tau,     &p.sfa_T,         &p.adapt_T,       &p.adapt_tau_ffi,
                                &p.adapt_tau_e, &p.dlgmd_sigma_e, &p.dlgmd_sigma_i, &p.dlgmd_a,
                                &p.dlgmd_rho1,  &p.dlgmd_rho2,    &p.dlgmd_T_g,     &p.dlgmd_T_g_max,
-                               &p.dlgmd_k,     &p.horn_tau};
+                               &p.dlgmd_k,     &p.horn_tau,      &p.lplc_sigma,    nullptr,
+                               &p.lplc_k};
   return id < kCount ? slots[id] : nullptr;
 }
 
-enum : std::size_t { kNsp = 6, kSRule = 9, kModel = 10, kDecision = 11, kNWindow = 12 };
+enum : std::size_t { kNsp = 6, kSRule = 9, kModel = 10, kDecision = 11, kNWindow = 12, kLplcBase = 35 };
+static_assert(kTable[kLplcBase].kind == ParamKind::integer);
 
 Expected<bool> check(const ParamInfo& info, double value) {
   if (!std::isfinite(value)) {
@@ -156,6 +164,13 @@ Params default_params(Model model) {
       break;
     case Model::dlgmd: p.T_s = 50.0; break;
     case Model::horn: p.T_s = 100.0; break;
+    case Model::lplc2:
+      // docs/models/lplc2.md: a spike where K >= lplc_k * atanh(0.5) = 5.5, two in a row, and the FFI alarm at a mean
+      // |P| of 15 (whole-view change: exposure steps, cuts, violent shake).
+      p.T_s = 50.0;
+      p.n_sp = 2;
+      p.T_FFI = 15.0;
+      break;
   }
   return p;
 }
@@ -192,6 +207,7 @@ double get_param(const Params& params, std::size_t id) {
     case kModel: return static_cast<double>(params.model);
     case kDecision: return static_cast<double>(params.decision);
     case kNWindow: return params.n_window;
+    case kLplcBase: return params.lplc_base;
     default: {
       const double* slot = real_slot(params, id);
       return slot != nullptr ? *slot : 0.0;
@@ -213,6 +229,7 @@ Expected<bool> set_param(Params& params, std::size_t id, double value) {
     case kModel: params.model = static_cast<Model>(static_cast<int>(value)); break;
     case kDecision: params.decision = static_cast<DecisionRule>(static_cast<int>(value)); break;
     case kNWindow: params.n_window = static_cast<int>(value); break;
+    case kLplcBase: params.lplc_base = static_cast<int>(value); break;
     default:
       if (double* slot = real_slot(params, id)) {
         *slot = value;
@@ -233,7 +250,7 @@ Expected<bool> set_param_choice(Params& params, std::size_t id, std::string_view
     }
   }
   switch (id) {
-    case kModel: return Error{info.name, "must be paper, onoff, adaptive, dlgmd or horn"};
+    case kModel: return Error{info.name, "must be paper, onoff, adaptive, dlgmd, horn or lplc2"};
     case kDecision: return Error{info.name, "must be consecutive, window or leaky"};
     default: return Error{info.name, "must be literal or rectified"};
   }

@@ -39,7 +39,7 @@ print("%d/%d, %d, %d/%d, %s |" % (s["hits"], s["scored_collision_clips"], s["ear
 echo "| detector | synthetic | vehicle-crash | realistic (generated) | sim camera |"
 echo "|---|---|---|---|---|"
 row "paper, Table 1"
-for m in onoff adaptive dlgmd horn; do row "$m (defaults)" --set model=$m; done
+for m in onoff adaptive dlgmd horn lplc2; do row "$m (defaults)" --set model=$m; done
 for p in "$ROOT"/presets/*.toml; do row "preset $(basename "$p" .toml)" --params "$p"; done
 echo
 echo "Each cell: hits/collision clips, early alarms, false alarms/clips without collision, median lead (s)."

@@ -29,7 +29,7 @@ void set_choice(Params& params, std::size_t id, std::string_view value, std::str
   }
 }
 
-// "literal or rectified", "paper, onoff, adaptive, dlgmd or horn".
+// "literal or rectified", "paper, onoff, adaptive, dlgmd, horn or lplc2".
 std::string choice_list(const ParamInfo& info) {
   std::string out;
   for (std::size_t k = 0; k < info.choice_count; ++k) {

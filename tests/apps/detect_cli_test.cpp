@@ -131,7 +131,7 @@ TEST(DetectCli, BadModelParametersAreOneLineErrors) {
   write_looming_clip(tmp.file("loom.y4m"), 5);
   const std::string clip = " " + tmp.file("loom.y4m");
   expect_one_line_error(run_lgmd("detect --set model=lgmd2" + clip),
-                        "model: must be paper, onoff, adaptive, dlgmd or horn");
+                        "model: must be paper, onoff, adaptive, dlgmd, horn or lplc2");
   expect_one_line_error(run_lgmd("detect --set model=onoff --set W_I=2" + clip), "W_I: not a parameter of model onoff");
   expect_one_line_error(run_lgmd("detect --set sfa_tau=3" + clip), "sfa_tau: not a parameter of model paper");
   expect_one_line_error(run_lgmd("detect --set model=horn --set horn_tau=0" + clip),

@@ -1,6 +1,6 @@
 lgmd_add_test(core_tests
   SOURCES detector_layers_test.cpp detector_properties_test.cpp params_test.cpp no_allocation_test.cpp models_test.cpp
-          decision_test.cpp
+          decision_test.cpp lplc2_test.cpp
   LIBS lgmd_core)
 lgmd_add_test(core_integer_tests SOURCES integer_detector_test.cpp integer_format_test.cpp integer_tolerance_test.cpp
                                     integer_exact_test.cpp LIBS lgmd_core)

@@ -289,7 +289,8 @@ TEST_P(EveryModel, WorkspaceIsCheckedAndFramesOfYuyvWork) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, EveryModel, testing::Values(Model::onoff, Model::adaptive, Model::dlgmd, Model::horn),
+INSTANTIATE_TEST_SUITE_P(Models, EveryModel,
+                         testing::Values(Model::onoff, Model::adaptive, Model::dlgmd, Model::horn, Model::lplc2),
                          test::model_test_name);
 
 TEST(Models, TheIntegerPathRunsOnlyThePapersNetwork) {

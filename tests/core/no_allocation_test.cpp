@@ -59,7 +59,8 @@ TEST_P(NoAllocation, StepAndResetDoNotAllocate) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryModel, NoAllocation,
-                         testing::Values(Model::paper, Model::onoff, Model::adaptive, Model::dlgmd, Model::horn),
+                         testing::Values(Model::paper, Model::onoff, Model::adaptive, Model::dlgmd, Model::horn,
+                                         Model::lplc2),
                          test::model_test_name);
 
 }  // namespace

@@ -50,7 +50,8 @@ TEST(Params, RegistryNamesAreModelNames) {
           "C1",         "C2",         "s_rule",        "model",         "decision",      "n_window",      "spike_decay",
           "onoff_dc",   "onoff_w_on", "onoff_w_off",   "onoff_tau",     "onoff_w_onoff", "onoff_c_sig",   "sfa_tau",
           "sfa_T",      "adapt_T",    "adapt_tau_ffi", "adapt_tau_e",   "dlgmd_sigma_e", "dlgmd_sigma_i", "dlgmd_a",
-          "dlgmd_rho1", "dlgmd_rho2", "dlgmd_T_g",     "dlgmd_T_g_max", "dlgmd_k",       "horn_tau"}));
+          "dlgmd_rho1", "dlgmd_rho2", "dlgmd_T_g",     "dlgmd_T_g_max", "dlgmd_k",       "horn_tau",      "lplc_sigma",
+          "lplc_base",  "lplc_k"}));
   EXPECT_EQ(find_param("nope"), nullptr);
 }
 
@@ -179,7 +180,7 @@ TEST(Params, ModelAndDecisionAreChoices) {
   EXPECT_EQ(p.model, Model::dlgmd);
   const Expected<bool> bad = set_param_choice(p, model, "lgmd2");
   ASSERT_FALSE(bad.ok());
-  EXPECT_STREQ(bad.error().problem, "must be paper, onoff, adaptive, dlgmd or horn");
+  EXPECT_STREQ(bad.error().problem, "must be paper, onoff, adaptive, dlgmd, horn or lplc2");
   const std::size_t decision = static_cast<std::size_t>(find_param("decision") - param_table().data());
   EXPECT_STREQ(set_param_choice(p, decision, "sometimes").error().problem, "must be consecutive, window or leaky");
 }

@@ -82,9 +82,9 @@ TEST(ParamsFile, ModelErrorsNameTheParameterAndTheModel) {
   EXPECT_EQ(error_of([] { parse_params_toml("sfa_tau = 2\n", "f.toml"); }).substr(0, 53),
             "f.toml:1: sfa_tau: not a parameter of model paper (it");
   EXPECT_EQ(error_of([] { parse_params_toml("model = \"lgmd2\"\n", "f.toml"); }),
-            "f.toml:1: model: must be paper, onoff, adaptive, dlgmd or horn");
+            "f.toml:1: model: must be paper, onoff, adaptive, dlgmd, horn or lplc2");
   EXPECT_EQ(error_of([] { parse_params_toml("model = 1\n", "f.toml"); }),
-            "f.toml:1: model: must be a string (paper, onoff, adaptive, dlgmd or horn)");
+            "f.toml:1: model: must be a string (paper, onoff, adaptive, dlgmd, horn or lplc2)");
   EXPECT_EQ(error_of([] { parse_params_toml("model = \"horn\"\nhorn_tau = -1\n", "f.toml"); }),
             "f.toml:2: horn_tau: must be greater than 0");
   Params p;

@@ -84,7 +84,7 @@ TEST(Scenario, ADetectorModelStartsFromItsDefaults) {
   EXPECT_EQ(error_of("[detector]\nmodel = \"onoff\"\nW_I = 2\n"),
             "test.toml: detector.W_I: is not a parameter of the scenario's model");
   EXPECT_EQ(error_of("[detector]\nmodel = \"lgmd2\"\n"),
-            "test.toml: detector.model: must be paper, onoff, adaptive, dlgmd or horn");
+            "test.toml: detector.model: must be paper, onoff, adaptive, dlgmd, horn or lplc2");
 }
 
 // --set model=NAME on a scenario tuned for the paper's network (T_de, C1, C2 in its [detector]): NAME's defaults,

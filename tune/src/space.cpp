@@ -154,6 +154,10 @@ SearchSpace default_space(const Params& base) {
       add("T_s", 5, 95, false);
       break;
     case Model::horn: add("T_s", 5, 100, false); break;
+    case Model::lplc2:
+      add("lplc_sigma", 0.5, 2, false);
+      add("T_s", 5, 95, false);
+      break;
   }
   add("n_sp", 1, 10, false);
   add("T_FFI", 5, 255, true);

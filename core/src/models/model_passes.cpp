@@ -880,6 +880,158 @@ inline HornSums horn_pass_for_cpu(Size size, const HornPass& in) {
 LGMD_MODEL_VERSIONS(void, horn_residual, (const float* radial, const float* et, std::size_t cells, double c, float* g),
                     { horn_residual_body(radial, et, cells, c, g); })
 
+namespace {
+
+// One blur pass with R taps a side known at compile time, so that each row is one vectorised loop over its cells.
+template <int R>
+LGMD_MODEL_INLINE void lplc2_blur_taps(const float* in, float* tmp, float* out, Size size, const float* weight) {
+  const int w = size.width;
+  const int h = size.height;
+  const auto sw = static_cast<std::size_t>(w);
+  // Horizontal: clamped columns near the border, plain loads inside.
+  for (int y = 0; y < h; ++y) {
+    const float* __restrict row = in + static_cast<std::size_t>(y) * sw;
+    float* __restrict dst = tmp + static_cast<std::size_t>(y) * sw;
+    const auto clamped = [&](int x) LGMD_MODEL_LAMBDA {
+      float s = weight[0] * row[x];
+      for (int k = 1; k <= R; ++k) s += weight[k] * (row[std::max(x - k, 0)] + row[std::min(x + k, w - 1)]);
+      return s;
+    };
+    const int lo = std::min(R, w);
+    const int hi = std::max(lo, w - R);
+    for (int x = 0; x < lo; ++x) dst[x] = clamped(x);
+    for (int x = lo; x < hi; ++x) {
+      float s = weight[0] * row[x];
+      LGMD_MODEL_UNROLL
+      for (int k = 1; k <= R; ++k) s += weight[k] * (row[x - k] + row[x + k]);
+      dst[x] = s;
+    }
+    for (int x = hi; x < w; ++x) dst[x] = clamped(x);
+  }
+  // Vertical: the clamped rows picked once per output row.
+  for (int y = 0; y < h; ++y) {
+    const float* rows[2 * R + 1];
+    for (int k = -R; k <= R; ++k) rows[k + R] = tmp + static_cast<std::size_t>(std::clamp(y + k, 0, h - 1)) * sw;
+    float* __restrict dst = out + static_cast<std::size_t>(y) * sw;
+    LGMD_MODEL_IVDEP
+    for (int x = 0; x < w; ++x) {
+      float s = weight[0] * rows[R][x];
+      LGMD_MODEL_UNROLL
+      for (int k = 1; k <= R; ++k) s += weight[k] * (rows[R - k][x] + rows[R + k][x]);
+      dst[x] = s;
+    }
+  }
+}
+
+LGMD_MODEL_INLINE void lplc2_blur_body(const float* in, float* tmp, float* out, Size size, const float* weight, int r) {
+  switch (r) {
+    case 1: lplc2_blur_taps<1>(in, tmp, out, size, weight); break;
+    case 2: lplc2_blur_taps<2>(in, tmp, out, size, weight); break;
+    case 3: lplc2_blur_taps<3>(in, tmp, out, size, weight); break;
+    case 4: lplc2_blur_taps<4>(in, tmp, out, size, weight); break;
+    case 5: lplc2_blur_taps<5>(in, tmp, out, size, weight); break;
+    case 6: lplc2_blur_taps<6>(in, tmp, out, size, weight); break;
+    case 7: lplc2_blur_taps<7>(in, tmp, out, size, weight); break;
+    default: lplc2_blur_taps<8>(in, tmp, out, size, weight); break;
+  }
+}
+
+LGMD_MODEL_INLINE void lplc2_correlators_body(const float* change, const float* change_prev, float* rx, float* ry,
+                                              Size size, int d) {
+  const int w = size.width;
+  const int h = size.height;
+  const auto sw = static_cast<std::size_t>(w);
+  for (int y = 0; y < h; ++y) {
+    const float* __restrict c = change + static_cast<std::size_t>(y) * sw;
+    const float* __restrict p = change_prev + static_cast<std::size_t>(y) * sw;
+    float* __restrict out_x = rx + static_cast<std::size_t>(y) * sw;
+    float* __restrict out_y = ry + static_cast<std::size_t>(y) * sw;
+    const int inner = std::max(0, w - d);
+    for (int x = 0; x < inner; ++x) out_x[x] = c[x + d] * p[x] - c[x] * p[x + d];
+    for (int x = inner; x < w; ++x) out_x[x] = 0.0f;
+    if (y + d < h) {
+      const float* __restrict c_below = c + static_cast<std::size_t>(d) * sw;
+      const float* __restrict p_below = p + static_cast<std::size_t>(d) * sw;
+      for (int x = 0; x < w; ++x) out_y[x] = c_below[x] * p[x] - c[x] * p_below[x];
+    } else {
+      for (int x = 0; x < w; ++x) out_y[x] = 0.0f;
+    }
+  }
+}
+
+// Doubles kept in float storage, read and written with memcpy so that no float is accessed as a double.
+LGMD_MODEL_INLINE double load_double(const float* at) {
+  double v;
+  std::memcpy(&v, at, sizeof v);
+  return v;
+}
+LGMD_MODEL_INLINE void store_double(float* at, double v) {
+  std::memcpy(at, &v, sizeof v);
+}
+
+LGMD_MODEL_INLINE void lplc2_table_body(const float* map, float* table, Size size) {
+  const int w = size.width;
+  const int h = size.height;
+  const auto sw = static_cast<std::size_t>(w);
+  const std::size_t stride = 2 * (sw + 1);  // floats per table row
+  for (std::size_t k = 0; k < stride; ++k) table[k] = 0.0f;
+  // Row y's running sums into table row y + 1, eight rows at a time (eight independent chains of additions).
+  constexpr int kRows = 8;
+  int y = 0;
+  for (; y + kRows <= h; y += kRows) {
+    const float* m = map + static_cast<std::size_t>(y) * sw;
+    float* t = table + static_cast<std::size_t>(y + 1) * stride;
+    double a[kRows] = {};
+    for (std::size_t j = 0; j < kRows; ++j) store_double(t + j * stride, 0.0);
+    for (std::size_t x = 0; x < sw; ++x) {
+      LGMD_MODEL_UNROLL
+      for (std::size_t j = 0; j < kRows; ++j) {
+        a[j] += static_cast<double>(m[j * sw + x]);
+        store_double(t + j * stride + 2 * (x + 1), a[j]);
+      }
+    }
+  }
+  for (; y < h; ++y) {
+    const float* m = map + static_cast<std::size_t>(y) * sw;
+    float* t = table + static_cast<std::size_t>(y + 1) * stride;
+    double a = 0.0;
+    store_double(t, 0.0);
+    for (std::size_t x = 0; x < sw; ++x) {
+      a += static_cast<double>(m[x]);
+      store_double(t + 2 * (x + 1), a);
+    }
+  }
+  // Then down the columns: T(y + 1, x) = T(y, x) + (the running sum in it).
+  for (int yy = 1; yy <= h; ++yy) {
+    const float* __restrict above = table + static_cast<std::size_t>(yy - 1) * stride;
+    float* __restrict here = table + static_cast<std::size_t>(yy) * stride;
+    for (std::size_t x = 1; x <= sw; ++x)
+      store_double(here + 2 * x, load_double(above + 2 * x) + load_double(here + 2 * x));
+  }
+}
+
+}  // namespace
+
+LGMD_MODEL_VERSIONS(void, lplc2_blur, (const float* in, float* tmp, float* out, Size size, const float* weight, int r),
+                    { lplc2_blur_body(in, tmp, out, size, weight, r); })
+LGMD_MODEL_VERSIONS(void, lplc2_correlators,
+                    (const float* change, const float* change_prev, float* rx, float* ry, Size size, int base),
+                    { lplc2_correlators_body(change, change_prev, rx, ry, size, base); })
+LGMD_MODEL_VERSIONS(void, lplc2_table, (const float* map, float* table, Size size),
+                    { lplc2_table_body(map, table, size); })
+
+void lplc2_blur(const float* in, float* tmp, float* out, Size size, const float* weight, int r) {
+  lplc2_blur_for_cpu(in, tmp, out, size, weight, r);
+}
+
+void lplc2_correlators(const float* change, const float* change_prev, float* rx, float* ry, Size size, int base) {
+  lplc2_correlators_for_cpu(change, change_prev, rx, ry, size, base);
+}
+
+void lplc2_table(const float* map, float* table, Size size) {
+  lplc2_table_for_cpu(map, table, size);
+}
+
 HornSums horn_pass(Size size, const HornPass& in) {
   return horn_pass_for_cpu(size, in);
 }

@@ -145,4 +145,16 @@ HornSums horn_pass(Size size, const HornPass& in);
 /// H4's residual map: g = float(c * G + E_t), as the reference computes it.
 void horn_residual(const float* radial, const float* et, std::size_t cells, double c, float* g);
 
+/// lplc2's L1 (docs/models/lplc2.md): `in` blurred into `out` through `tmp`, with the weights weight[0..r] of the
+/// taps 0..r (r >= 1), the border replicated; each cell is w0 c + w1 (l1 + r1) + ... + wr (lr + rr), in that order.
+void lplc2_blur(const float* in, float* tmp, float* out, Size size, const float* weight, int r);
+
+/// lplc2's L3: R_x and R_y from H_f (`change`) and H_{f-1} (`change_prev`), inputs `base` cells apart (0 where the
+/// partner cell is outside the frame).
+void lplc2_correlators(const float* change, const float* change_prev, float* rx, float* ry, Size size, int base);
+
+/// lplc2's L4 summed-area table of `map`: T(y, x) = sum over rows < y and columns < x, (height + 1) x (width + 1)
+/// doubles stored bytewise from `table`, each T(y + 1, x + 1) = T(y, x + 1) + (row y's running sum to column x).
+void lplc2_table(const float* map, float* table, Size size);
+
 }  // namespace lgmd::detail

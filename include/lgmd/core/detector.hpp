@@ -10,6 +10,7 @@
 #include "lgmd/core/frame_view.hpp"
 #include "lgmd/core/models/dlgmd_detector.hpp"
 #include "lgmd/core/models/horn_detector.hpp"
+#include "lgmd/core/models/lplc2_detector.hpp"
 #include "lgmd/core/models/onoff_detector.hpp"
 #include "lgmd/core/params.hpp"
 #include "lgmd/core/record.hpp"
@@ -32,7 +33,8 @@ enum class FrameLifetime {
 /// on a host) that must outlive the detector. step() allocates nothing and never throws.
 /// With model = paper (the default) its records are bit-identical to ReferenceDetector's (reference_detector.hpp);
 /// step() streams rows through small buffers and does not write the layer maps (see below). With another model
-/// (docs/models/) it runs that model's detector (OnOffDetector, DlgmdDetector, HornDetector) in the same workspace.
+/// (docs/models/) it runs that model's detector (OnOffDetector, DlgmdDetector, HornDetector, Lplc2Detector) in the same
+/// workspace.
 class Detector {
  public:
   /// Floats of workspace needed for frames of `size` with the model params.model selects (paper: about 7.5 maps
@@ -97,6 +99,7 @@ class Detector {
   OnOffDetector onoff_;
   DlgmdDetector dlgmd_;
   HornDetector horn_;
+  Lplc2Detector lplc2_;
 
   Params params_{};
   Size size_{};

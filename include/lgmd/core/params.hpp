@@ -24,9 +24,10 @@ enum class Model : std::uint8_t {
   adaptive = 2,  ///< onoff with FFI-adaptive inhibition and latency (Fu et al. 2019), docs/models/adaptive.md
   dlgmd = 3,     ///< distributed presynaptic connections (Zhao et al. 2023), docs/models/dlgmd.md
   horn = 4,      ///< time to contact from brightness derivatives (Horn et al. 2007), docs/models/horn.md
+  lplc2 = 5,     ///< radial motion opponency on motion correlators (Klapoetke et al. 2017), docs/models/lplc2.md
 };
 /// The number of models (one past the last enumerator).
-inline constexpr int kModelCount = 5;
+inline constexpr int kModelCount = 6;
 
 /// How spikes become a collision (docs/models/decision.md). Usable with every model.
 enum class DecisionRule : std::uint8_t {
@@ -79,6 +80,11 @@ struct Params {
 
   // horn (docs/models/horn.md).
   double horn_tau = 30.0;  ///< kappa = clamp(horn_tau / TTC): 1 at a time to contact of horn_tau frames
+
+  // lplc2 (docs/models/lplc2.md). Distances in pixels.
+  double lplc_sigma = 1.0;  ///< Gaussian blur before the motion correlators
+  int lplc_base = 2;        ///< distance between the two inputs of a motion correlator
+  double lplc_k = 10.0;     ///< kappa = tanh(K / lplc_k)
   friend bool operator==(const Params&, const Params&) = default;
 };
 

@@ -49,8 +49,9 @@ struct SearchSpace {
 /// The space of base.model, on top of `base`. paper: T_de [20, 2000] log, C1 [0, 300], C2 [10, 300] log,
 /// T_s [5, 95], n_sp [1, 10], T_FFI [5, 255] log, W_I [0, 2], s_rule {literal, rectified}. onoff, adaptive:
 /// T_de [1, 300] log, onoff_w_on and onoff_w_off [0, 3], sfa_tau [2, 100] log, T_s [20, 92]; dlgmd: dlgmd_a [0, 4],
-/// dlgmd_T_g [0.01, 2] log, dlgmd_k [0.0005, 0.1] log, T_s [5, 95]; horn: T_s [5, 100]; each of these four then
-/// n_sp [1, 10], T_FFI [5, 255] log and decision {consecutive, window}.
+/// dlgmd_T_g [0.01, 2] log, dlgmd_k [0.0005, 0.1] log, T_s [5, 95]; horn: T_s [5, 100]; lplc2: lplc_sigma
+/// [0.5, 2], T_s [5, 95]; each of these five then n_sp [1, 10], T_FFI [5, 255] log and decision
+/// {consecutive, window}.
 SearchSpace default_space(const Params& base = {});
 
 /// Parses a space file. Each top-level key is a parameter name:
