@@ -119,6 +119,36 @@ TEST(EvaluateCli, SharedManifestAtPaperResolutionMatchesTheIndependentNumbers) {
   EXPECT_EQ(j["summary"]["median_lead_frames"], 5.0);
 }
 
+// The shipped real-footage preset (model lplc2, presets/real-footage.toml) on the repository's 12 clips, by name as
+// a user runs it: every collision within the warning window, no alarm on a recede, translation, grating or normal
+// drive (docs/tuning/README.md gives its held-out numbers; these are the clips it was partly fitted on).
+TEST(EvaluateCli, RealFootagePresetOnTheSharedClips) {
+  const std::string manifest = lgmd::test::data_path("manifest.csv");
+  if (!std::filesystem::exists(manifest)) {
+    LGMD_SKIP_UNLESS_CI() << "no test data";
+  }
+  const TempDir dir;
+  const CommandResult r =
+      run_lgmd("evaluate '" + manifest + "' --resize 99x72 --params real-footage -q -o '" + dir.file("e") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir.file("e/evaluation.json")));
+  EXPECT_EQ(j["params"]["model"], "lplc2");
+  std::map<std::string, std::string> outcome;
+  std::map<std::string, int> first;
+  for (const auto& clip : j["clips"]) {
+    outcome[clip["name"].get<std::string>()] = clip["outcome"].get<std::string>();
+    first[clip["name"].get<std::string>()] = clip["first_collision"].get<int>();
+  }
+  for (const char* crash : {"vehicle-crash/c01.mp4", "vehicle-crash/c02.mp4", "vehicle-crash/c06.mp4",
+                            "vehicle-crash/c12.mp4", "synthetic/da.avi", "synthetic/la.avi"}) {
+    EXPECT_EQ(outcome[crash], "hit") << crash;
+  }
+  EXPECT_EQ(first["vehicle-crash/c12.mp4"], 55);  // 27 frames (0.90 s) before contact at 82
+  EXPECT_EQ(first["vehicle-crash/c02.mp4"], 73);  // 14 frames before contact at 87
+  EXPECT_EQ(j["summary"]["false_alarms"], 0);
+  EXPECT_EQ(j["summary"]["early_alarms"], 0);
+}
+
 // The window end to end on a generated approach (contact at frame 30, first onset a few frames before):
 // a window shorter than the lead turns the hit into an early alarm, and the sidecar gives the onset's size.
 TEST(EvaluateCli, WindowDecidesHitOrEarlyAlarm) {
@@ -203,8 +233,8 @@ TEST(EvaluateCli, SweepWritesCsvAndCurve) {
   const TempDir dir;
   make_stimuli(dir);
   const std::string stim = "'" + dir.file("stim") + "'";
-  CommandResult r =
-      run_lgmd("evaluate " + stim + " -q --sweep T_s=25:45:10 -o '" + dir.file("s") + "'" + (plots ? "" : " --no-plots"));
+  CommandResult r = run_lgmd("evaluate " + stim + " -q --sweep T_s=25:45:10 -o '" + dir.file("s") + "'" +
+                             (plots ? "" : " --no-plots"));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<std::string> csv = lines_of(read_file(dir.file("s/sweep.csv")));
   ASSERT_EQ(csv.size(), 4u);
@@ -238,8 +268,8 @@ TEST(EvaluateCli, BadSweepIsOneLineAndNonZero) {
   make_stimuli(dir);
   for (const char* bad : {"nope=1:2:1", "T_s=60:20:5", "T_s=20:60:0", "T_s=20:60:-1", "T_s=nan:60:5", "T_s=20:60",
                           "s_rule=0:1:1", "n_sp=1:4:0.5"}) {
-    const CommandResult r = run_lgmd("evaluate '" + dir.file("stim") + "' -q --no-plots --sweep '" + bad + "' -o '" +
-                                     dir.file("e") + "'");
+    const CommandResult r =
+        run_lgmd("evaluate '" + dir.file("stim") + "' -q --no-plots --sweep '" + bad + "' -o '" + dir.file("e") + "'");
     EXPECT_EQ(r.status, 2) << bad;
     EXPECT_EQ(count_lines(r.err), 1u) << bad << ": " << r.err;
     EXPECT_NE(r.err.find("--sweep"), std::string::npos) << bad << ": " << r.err;

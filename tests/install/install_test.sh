@@ -17,7 +17,7 @@ for f in bin/lgmd lib/liblgmd_core.a lib/liblgmd_link.a lib/liblgmd_link_host.a 
          lib/cmake/lgmd/lgmdConfigVersion.cmake lib/cmake/lgmd/lgmdTargets.cmake lib/pkgconfig/lgmd-core.pc \
          include/lgmd/core/detector.hpp include/lgmd/io/y4m.hpp include/lgmd/sim/flight.hpp \
          include/lgmd/math/vec.hpp share/lgmd/lgmd_plot.py share/lgmd/flight_sweep.py \
-         share/lgmd/presets/sim-camera.toml share/lgmd/scenarios/arena.toml share/lgmd/data/manifest.csv \
+         share/lgmd/presets/sim-camera.toml share/lgmd/presets/real-footage.toml share/lgmd/scenarios/arena.toml share/lgmd/data/manifest.csv \
          share/lgmd/data/synthetic/da.avi; do
   [[ -e $p/$f ]] || fail "$f is not installed"
 done
@@ -36,6 +36,9 @@ first=$(awk -F, 'NR > 1 && $6 == 1 { print $1; exit }' da.csv)
 # A preset by name, found in <prefix>/share/lgmd/presets (there is no other place it could come from).
 "$lgmd" stimulus approach -o loom.y4m >/dev/null 2>&1
 "$lgmd" detect loom.y4m --params sim-camera -q -o loom-preset.csv || fail "--params sim-camera"
+# The real-footage preset names its model (lplc2) and warns about the generated approach before contact.
+"$lgmd" detect loom.y4m --params real-footage -q -o loom-real.csv || fail "--params real-footage"
+awk -F, 'NR > 1 && $6 == 1 { found = 1 } END { exit !found }' loom-real.csv || fail "--params real-footage: no collision on loom.y4m"
 if "$lgmd" detect loom.y4m --params no-such-preset -q -o /dev/null 2>err.txt; then fail "an unknown preset was accepted"; fi
 grep -q "no preset of that name (presets: .*sim-camera" err.txt || fail "unknown preset message: $(cat err.txt)"
 if command -v python3 >/dev/null && python3 -c 'import matplotlib' 2>/dev/null; then
