@@ -48,6 +48,22 @@ TEST(Lplc2, BlurIsTheHandComputedGaussian) {
   EXPECT_NEAR(map_sum(b), 255.0, 1e-3);  // the weights sum to 1 and nothing reaches the border
 }
 
+TEST(Lplc2, LiveBlurWidthRebuildsTheWeights) {
+  // lplc_sigma set on a running detector: the next frame is blurred as a detector created with it blurs it.
+  const Size size{15, 15};
+  Params wide = default_params(Model::lplc2);
+  wide.lplc_sigma = 2.0;
+  OwnedDetector live(size, default_params(Model::lplc2));
+  OwnedDetector fresh(size, wide);
+  Frame f(size, 0);
+  f.at(7, 7) = 255;
+  ASSERT_TRUE(live.detector.set_params(wide).ok());
+  (void)live.step(f);
+  (void)fresh.step(f);
+  for (int x = 0; x < size.width; ++x) EXPECT_EQ(live.detector.i().at(x, 7), fresh.detector.i().at(x, 7)) << x;
+  EXPECT_NEAR(live.detector.i().at(7, 7), 255.0 * 0.204164 * 0.204164, 1e-3);  // sigma 2: w0 = 1 / 4.8980
+}
+
 TEST(Lplc2, CorrelatorsFollowTheirEquationAndSignOfMotion) {
   // L3 from the maps themselves: R_x(x, y) = H_f(x + D, y) H_{f-1}(x, y) - H_f(x, y) H_{f-1}(x + D, y). A bright
   // bar moving right gives sum R_x > 0; the mirrored clip gives exactly the opposite correlator values.

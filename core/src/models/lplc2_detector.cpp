@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <utility>
 
 #include "model_passes.hpp"
@@ -14,39 +13,23 @@ namespace {
 
 // L4's unit radii in pixels (docs/models/lplc2.md): four sizes, each on a grid of half its radius (at least 2).
 constexpr int kRadii[] = {8, 12, 18, 27};
-// The blur's kernel reaches 2 sigma, at most this far.
-constexpr int kMaxBlurRadius = 8;
-
 std::size_t table_cells(Size size) {
   return static_cast<std::size_t>(size.width + 1) * static_cast<std::size_t>(size.height + 1);
 }
 
-// A summed-area table of doubles kept in float storage: memcpy reads and writes them without aliasing a float as a
-// double.
+// A summed-area table of doubles kept in float storage (detail::lplc2_table).
 struct Table {
-  float* at;
+  const float* at;
   int stride;  // width + 1
   [[nodiscard]] double get(int y, int x) const {
-    double v;
-    std::memcpy(&v,
-                at + 2 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(stride) + static_cast<std::size_t>(x)),
-                sizeof v);
-    return v;
+    return detail::load_double(
+        at + 2 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(stride) + static_cast<std::size_t>(x)));
   }
   // Sum over rows [y0, y1) and columns [x0, x1).
   [[nodiscard]] double box(int y0, int y1, int x0, int x1) const {
     return get(y1, x1) - get(y0, x1) - get(y1, x0) + get(y0, x0);
   }
 };
-
-// L1's weights: taps to round(2 sigma) (1 to kMaxBlurRadius), e^(-k^2 / 2 sigma^2) normalised to sum 1. Returns r.
-int blur_weights(double sigma, float (&weight)[kMaxBlurRadius + 1]) {
-  const int r = std::clamp(static_cast<int>(std::lround(2.0 * sigma)), 1, kMaxBlurRadius);
-  double total = 0.0;
-  for (int k = 0; k <= r; ++k) total += (k == 0 ? 1.0 : 2.0) * std::exp(-0.5 * k * k / (sigma * sigma));
-  for (int k = 0; k <= r; ++k) weight[k] = static_cast<float>(std::exp(-0.5 * k * k / (sigma * sigma)) / total);
-  return r;
-}
 
 }  // namespace
 
@@ -67,8 +50,27 @@ Expected<Lplc2Detector> Lplc2Detector::create(Size size, const Params& params, s
   d.change_prev_ = d.blur_prev_ + n;
   d.scratch_ = d.change_prev_ + n;
   d.sums_ = d.scratch_ + n;
+  d.make_blur_weights();
   d.reset();
   return d;
+}
+
+// L1's weights: taps to round(2 sigma) (1 to kMaxBlurRadius), e^(-k^2 / 2 sigma^2) normalised to sum 1.
+void Lplc2Detector::make_blur_weights() {
+  const double sigma = params_.lplc_sigma;
+  blur_radius_ = std::clamp(static_cast<int>(std::lround(2.0 * sigma)), 1, kMaxBlurRadius);
+  double total = 0.0;
+  for (int k = 0; k <= blur_radius_; ++k) total += (k == 0 ? 1.0 : 2.0) * std::exp(-0.5 * k * k / (sigma * sigma));
+  for (int k = 0; k <= blur_radius_; ++k)
+    blur_weight_[k] = static_cast<float>(std::exp(-0.5 * k * k / (sigma * sigma)) / total);
+}
+
+Expected<bool> Lplc2Detector::set_params(const Params& params) {
+  Expected<bool> ok = ModelBase::set_params(params);
+  if (ok) {
+    make_blur_weights();
+  }
+  return ok;
 }
 
 void Lplc2Detector::reset() {
@@ -94,18 +96,17 @@ Expected<Record> Lplc2Detector::step(const FrameView& frame) {
   float* rx = layer(ModelLayer::ce);
   float* ry = layer(ModelLayer::g);
   // L1-L2: B_f, and H_f = B_f - B_{f-1} (0 on frame 0: B_{-1} = B_0).
-  float weight[kMaxBlurRadius + 1];
-  const int radius = blur_weights(params_.lplc_sigma, weight);
-  detail::lplc2_blur(luma_, scratch_, b, size_, weight, radius);
+  detail::lplc2_blur(luma_, scratch_, b, size_, blur_weight_, blur_radius_);
   if (first) std::copy(b, b + n, blur_prev_);
   for (std::size_t k = 0; k < n; ++k) change[k] = b[k] - blur_prev_[k];
   // L3: Hassenstein-Reichardt correlators between pixels lplc_base apart, one frame's delay.
   detail::lplc2_correlators(change, change_prev_, rx, ry, size_, params_.lplc_base);
   // L4: every unit's four outward motions, net of the inward ones, from summed-area tables.
+  float* const table_y = sums_ + 2 * table_cells(size_);
+  detail::lplc2_table(rx, sums_, size_);
+  detail::lplc2_table(ry, table_y, size_);
   const Table tx{sums_, w + 1};
-  const Table ty{sums_ + 2 * table_cells(size_), w + 1};
-  detail::lplc2_table(rx, tx.at, size_);
-  detail::lplc2_table(ry, ty.at, size_);
+  const Table ty{table_y, w + 1};
   double best = 0.0;
   double best_half[2] = {0.0, 0.0};
   for (const int r : kRadii) {

@@ -959,16 +959,6 @@ LGMD_MODEL_INLINE void lplc2_correlators_body(const float* change, const float* 
   }
 }
 
-// Doubles kept in float storage, read and written with memcpy so that no float is accessed as a double.
-LGMD_MODEL_INLINE double load_double(const float* at) {
-  double v;
-  std::memcpy(&v, at, sizeof v);
-  return v;
-}
-LGMD_MODEL_INLINE void store_double(float* at, double v) {
-  std::memcpy(at, &v, sizeof v);
-}
-
 LGMD_MODEL_INLINE void lplc2_table_body(const float* map, float* table, Size size) {
   const int w = size.width;
   const int h = size.height;

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "../fast_pass.hpp"
 #include "lgmd/core/frame_view.hpp"
@@ -152,6 +153,17 @@ void lplc2_blur(const float* in, float* tmp, float* out, Size size, const float*
 /// lplc2's L3: R_x and R_y from H_f (`change`) and H_{f-1} (`change_prev`), inputs `base` cells apart (0 where the
 /// partner cell is outside the frame).
 void lplc2_correlators(const float* change, const float* change_prev, float* rx, float* ry, Size size, int base);
+
+/// A double kept in float storage (lplc2's tables), read and written with memcpy so that no float is accessed as a
+/// double.
+inline double load_double(const float* at) {
+  double v;
+  std::memcpy(&v, at, sizeof v);
+  return v;
+}
+inline void store_double(float* at, double v) {
+  std::memcpy(at, &v, sizeof v);
+}
 
 /// lplc2's L4 summed-area table of `map`: T(y, x) = sum over rows < y and columns < x, (height + 1) x (width + 1)
 /// doubles stored bytewise from `table`, each T(y + 1, x + 1) = T(y, x + 1) + (row y's running sum to column x).

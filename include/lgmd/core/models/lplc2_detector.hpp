@@ -27,12 +27,21 @@ class Lplc2Detector : public ModelBase {
   Expected<Record> step(const FrameView& frame);
   /// Forgets all history: the next frame is frame 0 again.
   void reset();
+  /// Replaces the parameters (live tuning) and rebuilds the blur's weights from them; history is kept.
+  Expected<bool> set_params(const Params& params);
+
+  /// The blur's largest reach, in pixels (docs/models/lplc2.md L1).
+  static constexpr int kMaxBlurRadius = 8;
 
  private:
+  void make_blur_weights();
+
   float* blur_prev_ = nullptr;    // B_{f-1}
   float* change_prev_ = nullptr;  // H_{f-1}
   float* scratch_ = nullptr;      // the horizontal pass of the blur
   float* sums_ = nullptr;         // two summed-area tables of doubles, stored bytewise in floats
+  float blur_weight_[kMaxBlurRadius + 1] = {};
+  int blur_radius_ = 1;
 };
 
 }  // namespace lgmd
